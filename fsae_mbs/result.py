@@ -14,16 +14,27 @@ with the metadata (vehicle and set-up hash, package version, solver settings, wh
 stopped). CSV with unit-bearing headers is the project's format for every table, needs no
 extra dependency and diffs as text; a ``.npz`` path instead stores the same channels and
 metadata in one compressed numpy file (about 10x smaller, for large studies).
+
+The Outcome contract
+--------------------
+Every analysis (each event, the static solve, the lap, the optimal-control lap) returns one
+:class:`Outcome`: its name, a :class:`Status` (passed / failed / error) with the reason
+text beside it, a JSON summary (units in the key names), flat scalar :attr:`Outcome.metrics`
+for studies, optional channel sets (:class:`Result`) and the vehicle and set-up hashes.
+Computing writes no files; :meth:`Outcome.save` does. :func:`to_jsonable` is the one
+converter to JSON-ready data.
 """
 
 from __future__ import annotations
 
 import csv
 import dataclasses
+import enum
 import hashlib
 import json
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -112,7 +123,7 @@ class Result:
         meta = {"format_version": FORMAT_VERSION, **self.metadata}
         if path.suffix == ".npz":
             np.savez_compressed(
-                path, __metadata__=np.array(json.dumps(meta, default=_jsonable)), **self._data
+                path, __metadata__=np.array(json.dumps(to_jsonable(meta))), **self._data
             )
             return path
         if path.suffix != ".csv":
@@ -123,7 +134,7 @@ class Result:
             columns = [v.tolist() for v in self._data.values()]
             for row in zip(*columns, strict=True):
                 writer.writerow([repr(v) for v in row])
-        sidecar(path).write_text(json.dumps(meta, indent=2, default=_jsonable))
+        sidecar(path).write_text(json.dumps(to_jsonable(meta), indent=2))
         return path
 
     @classmethod
@@ -165,19 +176,34 @@ def sidecar(path: Path) -> Path:
     return path.with_suffix(".json")
 
 
-def _jsonable(value):
-    """JSON fallback for numpy scalars/arrays, paths and dataclasses."""
+def to_jsonable(value):
+    """Plain JSON-ready data: mappings and sequences converted item by item, NumPy scalars
+    and arrays as numbers and lists, non-finite floats as None, paths as strings, enums
+    as their value, dataclasses as mappings of their fields."""
+    if isinstance(value, enum.Enum):
+        return to_jsonable(value.value)
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: to_jsonable(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, Mapping):
+        return {str(k): to_jsonable(v) for k, v in value.items()}
     if isinstance(value, np.ndarray):
-        return value.tolist()
+        return to_jsonable(value.tolist())
+    if isinstance(value, list | tuple):
+        return [to_jsonable(v) for v in value]
     if isinstance(value, np.generic):
-        return value.item()
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
     if isinstance(value, Path):
         return str(value)
-    if dataclasses.is_dataclass(value):
-        return {f.name: getattr(value, f.name) for f in dataclasses.fields(value)}
-    if isinstance(value, Mapping):
-        return dict(value)
+    if value is None or isinstance(value, bool | int | float | str):
+        return value
     return str(value)
+
+
+def json_text(value) -> str:
+    """``value`` as indented JSON text (via :func:`to_jsonable`) with a final newline."""
+    return json.dumps(to_jsonable(value), indent=2) + "\n"
 
 
 def _canonical(value):
@@ -216,4 +242,113 @@ def data_hash(value, exclude: Iterable[str] = ()) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-__all__ = ["Result", "data_hash", "sidecar"]
+class Status(enum.StrEnum):
+    """How an analysis ended: it ran and met its criterion, ran and did not, or could not run."""
+
+    PASSED = "passed"
+    FAILED = "failed"
+    ERROR = "error"
+
+
+#: Saves an outcome's plots into a folder and returns the files; a module-level function,
+#: so that an Outcome stays picklable.
+PlotWriter = Callable[["Outcome", Path], list[Path]]
+
+
+@dataclass
+class Outcome:
+    """What one analysis found: the contract every event, lap and solve returns.
+
+    Parameters
+    ----------
+    name : str
+        The analysis (``"skidpad"``, ``"lap"``, ``"ocp"``, ``"static"``).
+    status : Status
+        Passed, failed or error; :attr:`reason` says why in words.
+    reason : str
+        Why the analysis ended as it did (read by people; code reads :attr:`status`).
+    summary : dict
+        The analysis's figures, units in the key names; may nest (per-wheel tables,
+        steady-state points). Its JSON form is :meth:`to_json`.
+    channels : dict of str to Result
+        Optional channel sets by file stem (``"result"``, ``"driver_trace"``).
+    vehicle_hash, setup_hash : str
+        :func:`data_hash` of the vehicle (without its set-up) and of the set-up.
+    plots : PlotWriter, optional
+        Writes the analysis's plots; called by :meth:`save`.
+    """
+
+    name: str
+    status: Status
+    reason: str = ""
+    summary: dict = field(default_factory=dict)
+    channels: dict[str, Result] = field(default_factory=dict)
+    vehicle_hash: str = ""
+    setup_hash: str = ""
+    plots: PlotWriter | None = None
+
+    def __post_init__(self):
+        self.status = Status(self.status)
+
+    @classmethod
+    def for_vehicle(cls, name: str, vehicle, status: Status, reason: str = "", **fields):
+        """An outcome carrying ``vehicle``'s hashes (see :func:`vehicle_hashes`)."""
+        return cls(name, status, reason, **vehicle_hashes(vehicle), **fields)
+
+    @property
+    def passed(self) -> bool:
+        """True when the status is :attr:`Status.PASSED`."""
+        return self.status is Status.PASSED
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        """Flat scalar figures for studies: the summary's numbers and booleans, with one
+        level of per-item tables flattened as ``"key.item"`` (``"lock_time_s.fl"``)."""
+        flat = {}
+        for key, value in self.summary.items():
+            if isinstance(value, Mapping):
+                for item, inner in value.items():
+                    if _is_scalar(inner):
+                        flat[f"{key}.{item}"] = float(inner)
+            elif _is_scalar(value):
+                flat[key] = float(value)
+        return flat
+
+    def to_json(self) -> dict:
+        """The JSON summary: :attr:`summary` with ``status``, ``reason`` and the hashes."""
+        data = dict(self.summary)
+        data["status"] = self.status.value
+        data["reason"] = self.reason
+        data.setdefault("vehicle_hash", self.vehicle_hash)
+        data.setdefault("setup_hash", self.setup_hash)
+        return to_jsonable(data)
+
+    def save(self, folder: str | Path, summary_name: str = "summary.json") -> list[Path]:
+        """Write the channel sets (CSV), the plots and the JSON summary into ``folder``."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        files = [result.save(folder / f"{stem}.csv") for stem, result in self.channels.items()]
+        if self.plots is not None:
+            files += self.plots(self, folder)
+        summary_file = folder / summary_name
+        summary_file.write_text(json_text({**self.to_json(), "files": [str(f) for f in files]}))
+        return [*files, summary_file]
+
+
+def _is_scalar(value) -> bool:
+    return isinstance(value, bool | int | float | np.number) and not isinstance(value, str)
+
+
+def vehicle_hashes(vehicle) -> dict[str, str]:
+    """``{"vehicle_hash", "setup_hash"}`` of a vehicle: its data without the set-up (and
+    without where it was loaded from), and its set-up."""
+    return {
+        "vehicle_hash": data_hash(vehicle, exclude=("setup", "source_dir", "extra")),
+        "setup_hash": data_hash(vehicle.setup.to_dict()),
+    }
+
+
+__all__ = [
+    "Outcome", "Result", "Status", "data_hash", "json_text", "sidecar", "to_jsonable",
+    "vehicle_hashes",
+]  # fmt: skip

@@ -41,13 +41,17 @@ def common_options(parser: argparse.ArgumentParser, default_vehicle=None) -> Non
     parser.add_argument("--setup", metavar="FILE", help="set-up file (default: the baseline)")
     parser.add_argument("--out", metavar="DIR", default="event_results", help="output folder")
     parser.add_argument("--quick", action="store_true", help="shorter variants (for checks)")
+    parser.add_argument(
+        "--road-friction", type=float, default=None, metavar="SCALE",
+        help="road friction scale of the tyre (default: the vehicle's [road], 0.75 for FSAE)",
+    )  # fmt: skip
 
 
 def _vehicle(args):
     from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
 
     setup = load_setup(args.setup) if args.setup else None
-    return load_vehicle(args.vehicle_dir, setup=setup)
+    return load_vehicle(args.vehicle_dir, setup=setup).on_road(args.road_friction)
 
 
 def run_one(args) -> int:

@@ -30,9 +30,18 @@ from fsae_mbs.drivers import (
     time_over,
 )
 from fsae_mbs.units import KPH
+from fsae_mbs.vehicle.vehicle import FSAE_ROAD_FRICTION
 
-#: methods.md section 5: the FSAE events run on a road of 0.75 of the tyre file's friction
-ROAD_FRICTION = 0.75
+#: The FSAE events' road, as every layer's default (docs/procedures.md, Road)
+ROAD_FRICTION = FSAE_ROAD_FRICTION
+
+
+def road_friction(procedure, vehicle=None) -> float:
+    """The road friction a procedure runs on: its own value, else the vehicle's road (a
+    stand-in vehicle without one, such as a test plant's, runs on the FSAE road)."""
+    if procedure.road_friction is not None:
+        return procedure.road_friction
+    return getattr(vehicle, "road_friction", ROAD_FRICTION)
 
 
 @dataclass(frozen=True)
@@ -47,7 +56,7 @@ class TiltTest:
     settle_s: float = 0.5  #: at rest on the level platform before it starts to tilt (the
     #: model's start from its static solution rings for about 0.2 s)
     min_normal_force_n: float = 0.0  #: pass if every tyre's load stays above this
-    road_friction: float = ROAD_FRICTION
+    road_friction: float | None = None  #: None: the vehicle's road
 
     def quick(self) -> TiltTest:
         return dataclasses.replace(self, rate_deg_per_s=5.0)
@@ -59,7 +68,7 @@ class TiltTest:
     def event(self, vehicle=None) -> Event:
         road = Road(
             "tilt",
-            friction_scale=self.road_friction,
+            friction_scale=road_friction(self, vehicle),
             parameters={
                 "rate_rad_per_s": math.radians(self.rate_deg_per_s),
                 "max_angle_rad": math.radians(self.max_angle_deg),
@@ -129,7 +138,7 @@ class BrakeTest:
     """
 
     length_m: float = 95.0
-    road_friction: float = ROAD_FRICTION
+    road_friction: float | None = None  #: None: the vehicle's road
     launch_speed_rpm: float | None = None
     clutch_throttle_step_s: float = 3.0
     release_s: float = 0.1
@@ -167,7 +176,7 @@ class BrakeTest:
             "brake", tuple(minis), aborts=(SpinAbort(), LeftPathAbort(3.0)),
             path=Path([0.0, self.length_m + 50.0], [0.0, 0.0], [0.0, 0.0], name="brake straight"),
             initial_speed_m_per_s=speed, initial_gear=1,
-            road=Road(friction_scale=self.road_friction),
+            road=Road(friction_scale=road_friction(self, vehicle)),
             description="brake test: all four wheels lock before the stop",
         )  # fmt: skip
 
@@ -181,7 +190,7 @@ class AccelerationEvent:
 
     length_m: float = 75.0
     photocell_m: float = 0.3
-    road_friction: float = ROAD_FRICTION
+    road_friction: float | None = None  #: None: the vehicle's road
     launch_speed_rpm: float | None = None
     clutch_throttle_step_s: float = 3.0
     release_s: float = 0.1
@@ -205,7 +214,7 @@ class AccelerationEvent:
         )
         return Event(
             "acceleration", (*start, full), aborts=(SpinAbort(), LeftPathAbort(3.0)),
-            road=Road(friction_scale=self.road_friction),
+            road=Road(friction_scale=road_friction(self, vehicle)),
             description="acceleration: 75 m from a standing start",
         )  # fmt: skip
 
@@ -225,7 +234,7 @@ class Skidpad:
     straight_m: float = 50.0
     laps_per_circle: int = 1
     end_distance_m: float = 210.0  #: beyond the start
-    road_friction: float = ROAD_FRICTION
+    road_friction: float | None = None  #: None: the vehicle's road
     gear: int | None = None  #: None: the lowest gear that keeps the engine below its shift speed
     max_offset_m: float | None = None  #: loss of tracking; None: half the lane width
     #: loss of tracking too: steering-wheel spread (std) over the steady part of circle 1
@@ -288,7 +297,7 @@ class Skidpad:
         return Event(
             "skidpad", (drive,), aborts=aborts, path=self.path(),
             initial_speed_m_per_s=entry_speed_m_per_s, initial_gear=gear,
-            road=Road(friction_scale=self.road_friction),
+            road=Road(friction_scale=road_friction(self, vehicle)),
             description=f"skidpad at {entry_speed_m_per_s / KPH:.1f} km/h entry",
         )  # fmt: skip
 
@@ -304,7 +313,7 @@ class AckermannTest:
 
     radius_m: float = 50.0
     speed_kph: float = 4.0
-    road_friction: float = ROAD_FRICTION
+    road_friction: float | None = None  #: None: the vehicle's road
     steady_window_s: float = 3.0
     steady_tolerance_deg: float = 0.03  #: steering-wheel spread over the window
     min_time_s: float = 15.0
@@ -335,7 +344,7 @@ class AckermannTest:
         return Event(
             "ackermann", (drive,), aborts=(LeftPathAbort(2.0),), path=self.path(),
             initial_speed_m_per_s=speed, initial_gear=1,
-            road=Road(friction_scale=self.road_friction),
+            road=Road(friction_scale=road_friction(self, vehicle)),
             description=f"steering ratio on R = {self.radius_m:g} m at {self.speed_kph:g} km/h",
         )  # fmt: skip
 
@@ -353,7 +362,7 @@ class StepSteerSeries:
     min_time_s: float = 2.0
     max_time_s: float = 8.0
     lead_in_s: float = 1.0  #: straight running at speed before the first step
-    road_friction: float = ROAD_FRICTION
+    road_friction: float | None = None  #: None: the vehicle's road
     gear: int | None = None
     max_side_slip_deg: float = 15.0  #: the car has left the linear range for good: stop
 
@@ -387,7 +396,7 @@ class StepSteerSeries:
         return Event(
             "step-steer", tuple(minis), aborts=(SpinAbort(self.max_side_slip_deg),),
             initial_speed_m_per_s=speed, initial_gear=gear,
-            road=Road(friction_scale=self.road_friction),
+            road=Road(friction_scale=road_friction(self, vehicle)),
             description=f"{self.steps} steering steps of {self.step_deg:g} deg at "
             f"{self.speed_kph:g} km/h",
         )  # fmt: skip

@@ -3,11 +3,9 @@ and the JSON text of every ``summary.json``."""
 
 from __future__ import annotations
 
-import json
-import math
 from pathlib import Path
 
-import numpy as np
+from fsae_mbs.result import json_text
 
 KEY_FIGURES = {
     "tilt": lambda s: (
@@ -70,23 +68,3 @@ def write_overview(reports: dict, out_dir: Path, lines: list[str]) -> Path:
     file.write_text(json_text(data))
     (out_dir / "events_summary.txt").write_text("\n".join(lines) + "\n")
     return file
-
-
-def json_text(summary) -> str:
-    """A summary as indented JSON text with a final newline: NumPy scalars as numbers,
-    non-finite floats as null, paths as strings."""
-    return json.dumps(_jsonable(summary), indent=2) + "\n"
-
-
-def _jsonable(value):
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, Path):
-        return str(value)
-    return value

@@ -10,6 +10,7 @@ what it computed. Frames ISO 8855; SI inside, units in the summary's key names.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -29,6 +30,7 @@ from fsae_mbs.events.definitions import (
     Skidpad,
     StepSteerSeries,
     TiltTest,
+    road_friction,
 )
 from fsae_mbs.events.report import json_text
 from fsae_mbs.events.search import SearchRun, limit_speed_search
@@ -55,9 +57,11 @@ def _quiet(message: str) -> None:
     pass
 
 
-def _chosen(procedure, default: type, quick: bool):
-    """The procedure to run: ``procedure`` (``default()`` when None), quick variant if asked."""
+def _chosen(procedure, default: type, quick: bool, vehicle):
+    """The procedure to run: ``procedure`` (``default()`` when None), quick variant if asked,
+    on its own road or else the vehicle's."""
     procedure = procedure or default()
+    procedure = dataclasses.replace(procedure, road_friction=road_friction(procedure, vehicle))
     return procedure.quick() if quick else procedure
 
 
@@ -66,7 +70,7 @@ def _drive(vehicle, event, end_time_s, backend, tuning=None, **options) -> RunOu
     return (backend or FullModelBackend())(vehicle, event, driver, end_time_s, **options)
 
 
-def _base_summary(name: str, vehicle, quick: bool, runs: list[RunOutput]) -> dict:
+def _base_summary(name: str, vehicle, quick: bool, runs: list[RunOutput], road: float) -> dict:
     last = runs[-1] if runs else None
     outcome = last.driver.outcome if last else None
     if last is None:
@@ -82,6 +86,7 @@ def _base_summary(name: str, vehicle, quick: bool, runs: list[RunOutput]) -> dic
         "vehicle": vehicle.name,
         "setup": vehicle.setup.name,
         "quick": quick,
+        "road_friction": road,
         "passed": bool(outcome and outcome.completed and not last.error),
         "reason": reason,
         "simulated_time_s": float(sum(run.simulated_time_s for run in runs)),
@@ -129,12 +134,12 @@ def run_tilt(
     progress: Progress = _quiet,
 ) -> EventReport:
     """Tilt-table test: every tyre's normal force against platform angle."""
-    procedure = _chosen(procedure, TiltTest, quick)
+    procedure = _chosen(procedure, TiltTest, quick, vehicle)
     progress(
         f"tilt: platform to {procedure.max_angle_deg:g} deg at {procedure.rate_deg_per_s:g} deg/s"
     )
     run = _drive(vehicle, procedure.event(vehicle), procedure.duration_s + 0.2, backend)
-    summary = _base_summary("tilt", vehicle, quick, [run])
+    summary = _base_summary("tilt", vehicle, quick, [run], procedure.road_friction)
     time_s = run.channel(ch.TIME)
     forces = {code: run.channel(name) for code, name in ch.NORMAL_FORCE.items()}
     files: list[Path] = []
@@ -182,7 +187,7 @@ def run_brake(
     progress: Progress = _quiet,
 ) -> EventReport:
     """Brake test: launch, first-gear run to the brake speed, full stop; lock times."""
-    procedure = _chosen(procedure, BrakeTest, quick)
+    procedure = _chosen(procedure, BrakeTest, quick, vehicle)
     progress(
         f"brake: {procedure.brake_speed_kph:g} km/h to a stop at road friction "
         f"{procedure.road_friction:g}"
@@ -191,7 +196,7 @@ def run_brake(
     # lock times to the millisecond: the model records every LOCK_RESOLUTION_S
     event = procedure.event(vehicle)
     run = _drive(vehicle, event, end_time, backend, output_interval_s=LOCK_RESOLUTION_S)
-    summary = _base_summary("brake", vehicle, quick, [run])
+    summary = _base_summary("brake", vehicle, quick, [run], procedure.road_friction)
     trace = run.trace
     braking = next((r for r in run.driver.log if r.name == "braking"), None)
     brake_start = braking.start_time_s if braking else math.inf
@@ -274,10 +279,10 @@ def run_acceleration(
     progress: Progress = _quiet,
 ) -> EventReport:
     """Acceleration event: 75 m from a standing start with automatic up-shifts."""
-    procedure = _chosen(procedure, AccelerationEvent, quick)
+    procedure = _chosen(procedure, AccelerationEvent, quick, vehicle)
     progress(f"acceleration: {procedure.length_m:g} m from rest")
     run = _drive(vehicle, procedure.event(vehicle), 25.0, backend)
-    summary = _base_summary("acceleration", vehicle, quick, [run])
+    summary = _base_summary("acceleration", vehicle, quick, [run], procedure.road_friction)
     trace = run.trace
     elapsed = analysis.photocell_time_s(
         trace["time_s"], trace["distance_m"], procedure.photocell_m, procedure.length_m
@@ -324,7 +329,7 @@ def run_skidpad(
     tuning=None,
 ) -> EventReport:
     """Skidpad: the highest stable entry speed, its first-circle time and steady figures."""
-    procedure = _chosen(procedure, Skidpad, quick)
+    procedure = _chosen(procedure, Skidpad, quick, vehicle)
     runs: list[RunOutput] = []
 
     def run_at(speed: float) -> SearchRun:
@@ -355,7 +360,7 @@ def run_skidpad(
         on_run=report,
     )
     best = outcome.best
-    summary = _base_summary("skidpad", vehicle, quick, runs)
+    summary = _base_summary("skidpad", vehicle, quick, runs, procedure.road_friction)
     summary["search"] = {
         "limit_speed_kph": None if best is None else best.speed_m_per_s / KPH,
         "lowest_unstable_kph": (
@@ -497,10 +502,10 @@ def run_ackermann(
     progress: Progress = _quiet,
 ) -> EventReport:
     """Steering ratio: tau_s = (l / R) / steering-wheel angle on a large circle, slowly."""
-    procedure = _chosen(procedure, AckermannTest, quick)
+    procedure = _chosen(procedure, AckermannTest, quick, vehicle)
     progress(f"ackermann: R = {procedure.radius_m:g} m at {procedure.speed_kph:g} km/h")
     run = _drive(vehicle, procedure.event(vehicle), procedure.max_time_s + 1.0, backend)
-    summary = _base_summary("ackermann", vehicle, quick, [run])
+    summary = _base_summary("ackermann", vehicle, quick, [run], procedure.road_friction)
     trace = run.trace
     end = trace["time_s"][-1]
     window = procedure.steady_window_s
@@ -555,7 +560,7 @@ def run_step_steer(
     """
     from fsae_mbs.drivers import steering_ratio_estimate
 
-    procedure = _chosen(procedure, StepSteerSeries, quick)
+    procedure = _chosen(procedure, StepSteerSeries, quick, vehicle)
     progress(
         f"step-steer: {procedure.steps} x {procedure.step_deg:g} deg "
         f"at {procedure.speed_kph:g} km/h"
@@ -566,7 +571,7 @@ def run_step_steer(
         procedure.lead_in_s + procedure.steps * procedure.max_time_s + 1.0,
         backend,
     )
-    summary = _base_summary("step-steer", vehicle, quick, [run])
+    summary = _base_summary("step-steer", vehicle, quick, [run], procedure.road_friction)
     trace = run.trace
     time_s = trace["time_s"]
     front_steer = _front_steer_deg(run, time_s)

@@ -22,6 +22,7 @@ from fsae_mbs.io.tables import parse_float, read_csv_rows, read_numeric_columns
 from fsae_mbs.units import MM
 from fsae_mbs.vehicle.setup import Setup
 from fsae_mbs.vehicle.vehicle import (
+    FSAE_ROAD_FRICTION,
     REQUIRED_HARDPOINTS,
     Aero,
     AntiRollBar,
@@ -81,7 +82,7 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
     data = _Table(read_toml(file), file)
     data.known(
         "schema_version", "name", "description", "mass", "hardpoints", "front", "rear",
-        "dampers", "steering", "brakes", "powertrain", "aero", "tyre",
+        "dampers", "steering", "brakes", "powertrain", "aero", "tyre", "road",
     )  # fmt: skip
     if data.integer("schema_version") != 1:
         raise InputError("only schema_version = 1 is understood", file=file, key="schema_version")
@@ -102,6 +103,7 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
         aero=_read_aero(data.table("aero")),
         tyre_file=_read_tyre_file(data.table("tyre"), folder),
         setup=setup,
+        road_friction=_read_road(data),
     )
     _check_mass_against_geometry(vehicle, file)
     return vehicle
@@ -382,6 +384,15 @@ def _read_aero(table: _Table) -> Aero:
         air_density_kg_per_m3=table.positive("air_density_kg_per_m3"),
         centre_of_pressure_height_m=table.non_negative("centre_of_pressure_height_mm") * MM,
     )
+
+
+def _read_road(data: _Table) -> float:
+    """``[road] friction_scale`` (optional table): the road every layer drives on."""
+    if "road" not in data.data:
+        return FSAE_ROAD_FRICTION
+    table = data.table("road")
+    table.known("friction_scale")
+    return table.number("friction_scale", low=1e-3, high=2.0)
 
 
 def _read_tyre_file(table: _Table, folder: Path) -> Path:

@@ -22,6 +22,7 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.kinematics import metrics as m
 from fsae_mbs.kinematics.corner import CornerKinematics
+from fsae_mbs.units import G
 
 DEG, MM = m.DEG, m.MM
 ROLL_STEP_RAD = 1e-4  #: central-difference step of the design-position roll rates
@@ -249,12 +250,12 @@ def axle_metrics(vehicle, axle: str) -> dict[str, float]:
     return out
 
 
-def static_corner_load_n(vehicle, axle: str, gravity: float = 9.81) -> float:
+def static_corner_load_n(vehicle, axle: str, gravity: float = G) -> float:
     """Static normal load of one wheel, N: half the axle's static load (``gravity`` m/s^2)."""
     return 0.5 * vehicle.static_axle_loads_n(gravity)[axle]
 
 
-def sprung_corner_mass_kg(vehicle, axle: str, gravity: float = 9.81) -> float:
+def sprung_corner_mass_kg(vehicle, axle: str, gravity: float = G) -> float:
     """Sprung mass carried by one corner at rest, kg."""
     load = static_corner_load_n(vehicle, axle, gravity)
     return load / gravity - vehicle.mass.unsprung_mass_per_corner_kg

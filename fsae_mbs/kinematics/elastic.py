@@ -50,8 +50,8 @@ from scipy.interpolate import CubicSpline
 from fsae_mbs.errors import AssemblyError, InputError, SimulationError
 from fsae_mbs.kinematics.axle import axle_corners, static_corner_load_n
 from fsae_mbs.kinematics.corner import CornerKinematics
+from fsae_mbs.units import G
 
-GRAVITY = 9.81  #: m/s^2, as ``Vehicle.static_axle_loads_n``
 MIN_TRAVEL_M, MAX_TRAVEL_M = 0.02, 0.15  #: bounds of each end of the spline table, m
 REACH_MARGIN_M = 0.002  #: kept clear of the travel where the linkage stops assembling
 MIN_MOTION_RATIO_SHARE = 0.25  #: the table ends where the motion ratio falls below this
@@ -168,8 +168,8 @@ class AxleElasticModel:
         self.stops = suspension.end_stops
         self.pressure_pa = settings.tyre_pressure_pa
         self.tyre = tyre_model(vehicle)
-        self.unsprung_weight_n = vehicle.mass.unsprung_mass_per_corner_kg * GRAVITY
-        self.static_load_n = static_corner_load_n(vehicle, axle, GRAVITY)
+        self.unsprung_weight_n = vehicle.mass.unsprung_mass_per_corner_kg * G
+        self.static_load_n = static_corner_load_n(vehicle, axle, G)
         sprung_static = self.static_load_n - self.unsprung_weight_n
         self.preload_n = {
             side: sprung_static / float(table.spring(0.0, 1)) for side, table in self.tables.items()

@@ -16,6 +16,7 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.kinematics.axle import axle_metrics, sweep_roll, sweep_steer_axle
 from fsae_mbs.kinematics.corner import CornerKinematics
+from fsae_mbs.result import to_jsonable
 
 #: Unit suffixes of keys -> unit shown in tables (longest suffix first).
 UNITS = (
@@ -207,19 +208,6 @@ def sweep_table(data: dict[str, dict], sweep: str, title: str) -> str:
             lines.append("".join(f"{c:>{w}}" for c, w in zip(cells, widths, strict=True)))
     lines += ["", SIGN_NOTE]
     return "\n".join(lines)
-
-
-def to_jsonable(data: dict) -> dict:
-    """numpy arrays and floats -> lists and floats (JSON has no NaN: none are produced)."""
-    out = {}
-    for key, value in data.items():
-        if isinstance(value, dict):
-            out[key] = to_jsonable(value)
-        elif isinstance(value, np.ndarray):
-            out[key] = value.tolist()
-        else:
-            out[key] = float(value)
-    return out
 
 
 def write_csv(data: dict[str, dict], path: str | Path) -> None:

@@ -46,6 +46,7 @@ from fsae_mbs.errors import InputError
 from fsae_mbs.mbs import geometry
 from fsae_mbs.mbs._exudyn import exu, items
 from fsae_mbs.mbs.road import FlatRoad, Road
+from fsae_mbs.units import G
 from fsae_mbs.vehicle import CORNERS
 
 #: Index of each rotational coordinate in the driveline node.
@@ -161,7 +162,7 @@ def build_model(
     static: bool = False,
     lock_suspension: bool = False,
     preloads_n=None,
-    gravity_m_per_s2: float = 9.81,
+    gravity_m_per_s2: float = G,
     parking_stiffness_n_per_m: float = 2.0e4,
 ) -> Model:
     """Build and assemble the multibody model at design position.

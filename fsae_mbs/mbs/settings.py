@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.mbs.road import FlatRoad, Road
+from fsae_mbs.units import G
 
 #: Implicit integrators. Measured and refused: the index-2 trapezoidal rule (it enforces
 #: only velocity constraints and ignores the steering rack, which moves constraint points
@@ -85,7 +86,7 @@ class SimulationSettings:
     road_friction_scale: float = 1.0
     initial_speed_m_per_s: float = 0.0
     initial_gear: int = 1
-    gravity_m_per_s2: float = 9.81
+    gravity_m_per_s2: float = G
     start_from_static: bool = True
     max_airborne_time_s: float | None = 1.0
     max_wheel_lift_m: float = 0.25

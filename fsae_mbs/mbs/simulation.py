@@ -35,7 +35,7 @@ from fsae_mbs.mbs.powertrain import gear_ratio
 from fsae_mbs.mbs.runtime import CHANNELS, ModelRuntime
 from fsae_mbs.mbs.settings import SimulationSettings
 from fsae_mbs.mbs.static import quiet, solve_static
-from fsae_mbs.result import Result, data_hash
+from fsae_mbs.result import Result, vehicle_hashes
 from fsae_mbs.units import RPM
 
 
@@ -65,9 +65,8 @@ def vehicle_metadata(vehicle) -> dict:
     """Vehicle name and hashes of its data and its set-up (for result metadata)."""
     return {
         "vehicle_name": vehicle.name,
-        "vehicle_hash": data_hash(vehicle, exclude=("setup", "source_dir", "extra")),
+        **vehicle_hashes(vehicle),
         "setup_name": vehicle.setup.name,
-        "setup_hash": data_hash(vehicle.setup.to_dict()),
         "setup": vehicle.setup.to_dict(),
     }
 

@@ -34,6 +34,7 @@ from fsae_mbs.mbs._exudyn import exu
 from fsae_mbs.mbs.builder import Model, build_model
 from fsae_mbs.mbs.road import FlatRoad, Road
 from fsae_mbs.mbs.runtime import CODES, ModelRuntime
+from fsae_mbs.units import G
 
 #: Fixed-point iterations stop when no coordinate moves more than this (m or rad).
 STATIC_TOLERANCE = 1e-9
@@ -142,7 +143,7 @@ def relax(model: Model, runtime: ModelRuntime, time_s: float = 0.0) -> int:
     )
 
 
-def spring_preloads(vehicle, road: Road | None = None, gravity_m_per_s2: float = 9.81) -> list:
+def spring_preloads(vehicle, road: Road | None = None, gravity_m_per_s2: float = G) -> list:
     """Coil-over forces (compression positive, N) that hold the design position at rest."""
     model = build_model(
         vehicle, road, static=True, lock_suspension=True, gravity_m_per_s2=gravity_m_per_s2
@@ -164,7 +165,7 @@ def solve_static(
     *,
     speed_m_per_s: float = 0.0,
     time_s: float = 0.0,
-    gravity_m_per_s2: float = 9.81,
+    gravity_m_per_s2: float = G,
     preloads_n=None,
 ) -> StaticEquilibrium:
     """Static equilibrium of the car on ``road`` (see the module doc).

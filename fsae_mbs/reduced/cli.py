@@ -26,9 +26,9 @@ def add_common_arguments(parser: argparse.ArgumentParser, step_m: float, step_he
     parser.add_argument(
         "--road-friction",
         type=float,
-        default=1.0,
+        default=None,
         metavar="SCALE",
-        help="road friction scale of the tyre (default 1.0; FSAE events 0.75)",
+        help="road friction scale of the tyre (default: the vehicle's [road], 0.75 for FSAE)",
     )
     parser.add_argument(
         "--step", type=float, default=step_m, metavar="M", help=f"{step_help}, m (default {step_m})"

@@ -199,14 +199,14 @@ class GGVEnvelope:
         ) * fi
 
 
-def build_envelope(vehicle, road_friction: float = 1.0, **kwargs) -> GGVEnvelope:
+def build_envelope(vehicle, road_friction: float | None = None, **kwargs) -> GGVEnvelope:
     """The envelope of a :class:`~fsae_mbs.vehicle.Vehicle` (its set-up in force).
 
     Parameters
     ----------
     vehicle : Vehicle or QuasiStaticCar
-    road_friction : float
-        Road friction scale (1.0 the tyre's test surface; the FSAE events use 0.75).
+    road_friction : float, optional
+        Road friction scale (1.0 the tyre's test surface); default the vehicle's road.
     **kwargs
         Passed to :meth:`GGVEnvelope.build`.
     """

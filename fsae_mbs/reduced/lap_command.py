@@ -27,7 +27,7 @@ def run_lap_command(
     track_path,
     vehicle_dir,
     setup_path=None,
-    road_friction: float = 1.0,
+    road_friction: float | None = None,
     step_m: float = 0.5,
     vary: str | None = None,
     plot_dir=None,
@@ -37,8 +37,8 @@ def run_lap_command(
     Parameters
     ----------
     track_path, vehicle_dir, setup_path : path-like
-    road_friction : float
-        Road friction scale (1.0 the tyre's test surface).
+    road_friction : float, optional
+        Road friction scale (1.0 the tyre's test surface); default the vehicle's road.
     step_m : float
         Track resolution, m.
     vary : str, optional
@@ -48,13 +48,13 @@ def run_lap_command(
     """
     start = time.perf_counter()
     setup = load_setup(setup_path) if setup_path else None
-    vehicle = load_vehicle(vehicle_dir, setup=setup)
+    vehicle = load_vehicle(vehicle_dir, setup=setup).on_road(road_friction)
     track = load_track(track_path, step_m=step_m)
     tyre = _load_tyre(vehicle)
-    result = _lap(vehicle, tyre, track, road_friction)
+    result = _lap(vehicle, tyre, track)
     report = result.summary()
     if vary:
-        report["variation"] = _variation(vehicle, tyre, track, vary, road_friction)
+        report["variation"] = _variation(vehicle, tyre, track, vary)
     if plot_dir:
         from fsae_mbs.reduced.plots import plot_lap
 
@@ -69,9 +69,9 @@ def _load_tyre(vehicle):
     return Pac2002Tyre.from_tir(vehicle.tyre_file)
 
 
-def _lap(vehicle, tyre, track, road_friction: float):
+def _lap(vehicle, tyre, track):
     """The lap of ``vehicle`` (its set-up in force) on ``tyre``, envelope built here."""
-    car = QuasiStaticCar.from_vehicle(vehicle, road_friction=road_friction, tyre=tyre)
+    car = QuasiStaticCar.from_vehicle(vehicle, tyre=tyre)
     return simulate_lap(GGVEnvelope.build(car), track)
 
 
@@ -108,7 +108,7 @@ def _number_or_text(value: str):
         return value
 
 
-def _variation(vehicle, tyre, track, text: str, road_friction: float) -> dict:
+def _variation(vehicle, tyre, track, text: str) -> dict:
     key, values = parse_variation(text)
     if key not in vehicle.setup.parameter_names():
         known = ", ".join(vehicle.setup.parameter_names())
@@ -116,7 +116,7 @@ def _variation(vehicle, tyre, track, text: str, road_friction: float) -> dict:
     rows = []
     for value in values:
         setup = vehicle.setup.with_values({key: value})
-        result = _lap(vehicle.with_setup(setup), tyre, track, road_friction)
+        result = _lap(vehicle.with_setup(setup), tyre, track)
         rows.append(
             {
                 "value": value,

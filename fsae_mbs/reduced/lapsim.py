@@ -130,7 +130,7 @@ class LapResult:
 def simulate_lap(
     model,
     track: Track,
-    road_friction: float = 1.0,
+    road_friction: float | None = None,
     start_speed_m_per_s: float | None = None,
     end_speed_m_per_s: float | None = None,
     launch: bool | None = None,
@@ -142,9 +142,9 @@ def simulate_lap(
     model : Vehicle, QuasiStaticCar or GGVEnvelope
         The car; pass a prebuilt envelope to reuse it across tracks (fast path).
     track : Track
-    road_friction : float
+    road_friction : float, optional
         Road friction scale, used only when ``model`` is a Vehicle (an envelope or car
-        already carries its own).
+        already carries its own); default the vehicle's road (``vehicle.road_friction``).
     start_speed_m_per_s : float, optional
         Open tracks only: speed at the start (default 0, a standing start).
     end_speed_m_per_s : float, optional

@@ -154,8 +154,9 @@ class OcpSettings:
     scheme : str
         ``"trapezoidal"`` or ``"radau"`` (see :mod:`~fsae_mbs.reduced.ocp_collocation`).
     radau_degree : int
-    road_friction : float
-        Road friction relative to the tyre file's test surface (LMUX, LMUY scaling).
+    road_friction : float, optional
+        Road friction relative to the tyre file's test surface (LMUX, LMUY scaling);
+        default the vehicle's road (``vehicle.road_friction``).
     max_iterations : int
         IPOPT iteration limit.
     max_wall_time_s : float
@@ -189,7 +190,7 @@ class OcpSettings:
     step_m: float = 1.0
     scheme: str = "trapezoidal"
     radau_degree: int = 3
-    road_friction: float = 1.0
+    road_friction: float | None = None
     max_iterations: int = 1000
     max_wall_time_s: float = 600.0
     tolerance: float = 1e-6
@@ -321,11 +322,11 @@ class MinimumLapTimeProblem:
         bounds: StaticParameterBounds | None = None,
     ):
         started = time.perf_counter()
-        self.vehicle = vehicle
         self.settings = settings or OcpSettings()
+        self.vehicle = vehicle = vehicle.on_road(self.settings.road_friction)
         self.bounds = bounds or StaticParameterBounds()
         self.track = track.resample(self.settings.step_m)
-        self.tyre = _tyre(vehicle, tyre).with_road_friction(self.settings.road_friction)
+        self.tyre = _tyre(vehicle, tyre).with_road_friction(vehicle.road_friction)
         self.aero_map = aero_map or _aero_map(vehicle)
         self.metamodels = dict(metamodels) if metamodels is not None else fit_metamodels(vehicle)
         self.car = OcpCar.from_vehicle(vehicle, self.tyre)
@@ -692,7 +693,7 @@ class MinimumLapTimeProblem:
 
     def _guess_speed(self, initial_guess) -> np.ndarray:
         if initial_guess is None:
-            initial_guess = quasi_static_lap(self.vehicle, self.track, self.settings.road_friction)
+            initial_guess = quasi_static_lap(self.vehicle, self.track)
         s = np.asarray(initial_guess.s_m, dtype=float)
         v = np.asarray(initial_guess.speed_m_per_s, dtype=float)
         if self.track.closed:
@@ -826,11 +827,11 @@ def fit_metamodels(vehicle, **options) -> dict:
     return {axle: fit_axle_metamodel(vehicle, axle, **options) for axle in ("front", "rear")}
 
 
-def quasi_static_lap(vehicle, track, road_friction: float):
+def quasi_static_lap(vehicle, track):
     """The quasi-static lap on the centreline (the reduced room's lap simulation)."""
     from fsae_mbs.reduced.lapsim import simulate_lap
 
-    return simulate_lap(vehicle, track, road_friction=road_friction)
+    return simulate_lap(vehicle, track)
 
 
 def centreline_guess(car: OcpCar, track, s_m, speed, aero_map) -> tuple[np.ndarray, np.ndarray]:

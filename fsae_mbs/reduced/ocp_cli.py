@@ -62,7 +62,7 @@ def run_ocp_command(
     vehicle_dir,
     setup_path=None,
     free="",
-    road_friction=1.0,
+    road_friction=None,
     step_m=1.0,
     scheme="trapezoidal",
     plot_dir=None,
@@ -86,18 +86,18 @@ def run_ocp_command(
     from fsae_mbs.reduced.track import load_track
 
     groups = parse_free(free)
-    vehicle = load_vehicle(vehicle_dir, setup=setup_path)
+    vehicle = load_vehicle(vehicle_dir, setup=setup_path).on_road(road_friction)
     track = load_track(track_path, step_m=step_m)
-    settings = OcpSettings(step_m=step_m, scheme=scheme, road_friction=road_friction)
+    settings = OcpSettings(step_m=step_m, scheme=scheme)
     problem = MinimumLapTimeProblem(vehicle, track, settings)
-    quasi_static = simulate_lap(vehicle, problem.track, road_friction=road_friction)
+    quasi_static = simulate_lap(vehicle, problem.track)
     baseline = problem.solve(initial_guess=quasi_static)
     result = baseline
     report = {
         "track": track.name,
         "vehicle": vehicle.name,
         "setup": vehicle.setup.name,
-        "road_friction": road_friction,
+        "road_friction": vehicle.road_friction,
         "build_time_s": problem.build_time_s,
     }
     if groups:

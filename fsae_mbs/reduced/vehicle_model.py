@@ -292,7 +292,7 @@ class QuasiStaticCar:
     def from_vehicle(
         cls,
         vehicle: Vehicle,
-        road_friction: float = 1.0,
+        road_friction: float | None = None,
         tyre=None,
         suspension: SuspensionSummary | None = None,
     ) -> QuasiStaticCar:
@@ -301,15 +301,17 @@ class QuasiStaticCar:
         Parameters
         ----------
         vehicle : Vehicle
-        road_friction : float
-            Road friction scale (1.0 the tyre's test surface; the FSAE events use 0.75),
-            applied through the tyre's friction scalings.
+        road_friction : float, optional
+            Road friction scale (1.0 the tyre's test surface), applied through the tyre's
+            friction scalings; default the vehicle's road (``vehicle.road_friction``).
         tyre : object, optional
             A tyre with ``evaluate`` for all four wheels (default: the vehicle's PAC2002
             file, mounted per side with ``for_side``).
         suspension : SuspensionSummary, optional
             Default: from the kinematics of ``vehicle``.
         """
+        if road_friction is None:
+            road_friction = vehicle.road_friction
         if not (road_friction > 0.0 and math.isfinite(road_friction)):
             raise InputError(
                 f"road friction must be positive, got {road_friction}", key="road_friction"

@@ -8,6 +8,7 @@ All values SI.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -15,7 +16,13 @@ from types import MappingProxyType
 
 import numpy as np
 
+from fsae_mbs.errors import InputError
+from fsae_mbs.units import G
 from fsae_mbs.vehicle.setup import DamperClicks, Setup
+
+#: Road friction of the FSAE events, as a fraction of the tyre file's test surface (a cold
+#: tyre on asphalt against the tyre-test belt): every layer's default road.
+FSAE_ROAD_FRICTION = 0.75
 
 SIDES = ("left", "right")
 AXLES = ("front", "rear")
@@ -368,6 +375,10 @@ class Vehicle:
         The PAC2002 property file (all four wheels).
     setup : Setup
         The set-up in force.
+    road_friction : float
+        Friction of the road every layer drives on, as a fraction of the tyre file's test
+        surface (applied through the tyre's friction scaling); default
+        :data:`FSAE_ROAD_FRICTION`.
     """
 
     name: str
@@ -383,11 +394,22 @@ class Vehicle:
     tyre_file: Path
     setup: Setup
     description: str = ""
+    road_friction: float = FSAE_ROAD_FRICTION
     extra: Mapping[str, object] = field(default_factory=lambda: MappingProxyType({}))
 
     def with_setup(self, setup: Setup) -> Vehicle:
         """A copy of the car with ``setup`` in force."""
         return dataclasses.replace(self, setup=setup)
+
+    def on_road(self, friction: float | None) -> Vehicle:
+        """A copy of the car on a road of ``friction`` (None: this car unchanged)."""
+        if friction is None or friction == self.road_friction:
+            return self
+        if not (math.isfinite(friction) and 0.0 < friction <= 2.0):
+            raise InputError(
+                f"road friction must be in (0, 2], got {friction}", key="road_friction"
+            )
+        return dataclasses.replace(self, road_friction=float(friction))
 
     def axle(self, axle: str) -> AxleSuspension:
         """The suspension of ``"front"`` or ``"rear"``."""
@@ -402,7 +424,7 @@ class Vehicle:
         """The damper curve of ``axle`` at the set-up's clicker positions."""
         return self.dampers.at(self.setup.axle(axle).damper_clicks)
 
-    def static_axle_loads_n(self, gravity: float = 9.81) -> dict[str, float]:
+    def static_axle_loads_n(self, gravity: float = G) -> dict[str, float]:
         """Rigid-body static load on each axle from the centre of mass, N."""
         x_cg = float(self.mass.centre_of_mass_m[0])
         x_front, x_rear = self.front.axle_x_m, self.rear.axle_x_m

@@ -35,7 +35,7 @@ def vehicle():
 def test_tilt_normal_forces_sum_to_m_g_cos_theta(vehicle, tmp_path):
     report = run_event("tilt", vehicle, quick=True, out_dir=tmp_path)
     summary, run = report.summary, report.runs[0]
-    weight = vehicle.mass.total_mass_kg * 9.81
+    weight = vehicle.mass.total_mass_kg * G
     assert summary["max_fz_sum_error_n"] < 0.01 * weight, summary
     assert summary["lowest_wheel"] in ("fl", "rl")  # left side uphill (positive tilt)
     assert (tmp_path / "tilt" / "normal_forces.png").exists()

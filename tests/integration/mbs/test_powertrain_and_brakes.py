@@ -13,7 +13,7 @@ import pytest
 from fsae_mbs.drivers.open_loop import OpenLoopDriver
 from fsae_mbs.mbs import Simulation, SimulationSettings
 from fsae_mbs.mbs.builder import BRAKE_ZONE_RAD_PER_S
-from fsae_mbs.units import RPM
+from fsae_mbs.units import RPM, G
 
 CODES = ("fl", "fr", "rl", "rr")
 
@@ -73,4 +73,4 @@ def test_hard_braking_locks_every_wheel_without_chatter(reference_vehicle):
         assert flips <= 2, code
     # the stop: mean deceleration below the sliding friction of the road
     mean_decel = 18.0 / result.final("time_s")
-    assert 5.0 < mean_decel < 0.75 * 2.5 * 9.81
+    assert 5.0 < mean_decel < 0.75 * 2.5 * G

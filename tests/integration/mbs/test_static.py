@@ -11,8 +11,7 @@ import pytest
 
 from fsae_mbs.cli import main
 from fsae_mbs.mbs import solve_static
-
-G = 9.81  # the model's default gravity
+from fsae_mbs.units import G
 
 
 def test_loads_sum_to_weight_and_split_by_centre_of_mass(reference_vehicle):

@@ -17,8 +17,7 @@ from fsae_mbs.drivers.open_loop import OpenLoopDriver
 from fsae_mbs.mbs import Simulation, SimulationSettings
 from fsae_mbs.mbs.geometry import DRIVELINE_INERTIA_KG_M2
 from fsae_mbs.tyre import Pac2002Tyre
-
-G = 9.81
+from fsae_mbs.units import G
 
 
 def test_symmetric_car_drives_straight(reference_vehicle, speed_hold):

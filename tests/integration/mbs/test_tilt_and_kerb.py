@@ -15,8 +15,8 @@ import pytest
 
 from fsae_mbs.drivers.open_loop import OpenLoopDriver
 from fsae_mbs.mbs import Kerb, Simulation, SimulationSettings, TiltingPlatform
+from fsae_mbs.units import G
 
-G = 9.81
 CODES = ("fl", "fr", "rl", "rr")
 
 

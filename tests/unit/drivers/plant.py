@@ -16,8 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.drivers.interface import DriverInputs, VehicleState
-
-G = 9.81
+from fsae_mbs.units import G
 
 
 @dataclass

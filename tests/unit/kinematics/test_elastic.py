@@ -21,6 +21,7 @@ from fsae_mbs.kinematics import (
     sweep_roll,
 )
 from fsae_mbs.kinematics.elastic import tyre_model
+from fsae_mbs.units import G
 
 RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # car.md, ride_height z
 
@@ -28,7 +29,7 @@ RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # car.md, ride_height z
 @pytest.mark.parametrize("axle", ["front", "rear"])
 def test_static_loads_give_the_design_position(reference_vehicle, axle):
     load = static_corner_load_n(reference_vehicle, axle)
-    assert load == pytest.approx(275.0 * 9.81 / 4.0)  # 50/50 car (car.md)
+    assert load == pytest.approx(275.0 * G / 4.0)  # 50/50 car (car.md)
     ride, roll = axle_ride_height_and_roll(reference_vehicle, axle, load, load)
     assert ride == pytest.approx(RIDE_HEIGHT_POINT_M[axle], abs=1e-9)
     assert abs(roll) < 1e-12
@@ -83,7 +84,7 @@ def test_small_roll_matches_series_roll_stiffness(reference_vehicle, axle):
     sweep = corner.sweep_bump(np.array([-h, 0.0, h]))
     mr = sweep["spring_motion_ratio"]
     dmr_dz = (mr[2] - mr[0]) / (2.0 * h)
-    preload = (load - vehicle.mass.unsprung_mass_per_corner_kg * 9.81) / mr[1]
+    preload = (load - vehicle.mass.unsprung_mass_per_corner_kg * G) / mr[1]
     rolled = sweep_roll(vehicle, axle, np.array([-1e-4, 1e-4]))
     travel_per_roll = np.diff(rolled["right"]["travel_mm"])[0] * 1e-3 / 2e-4
     k_susp = roll_stiffness(vehicle, axle)["total"] + 2.0 * preload * dmr_dz * travel_per_roll**2
@@ -126,7 +127,7 @@ def test_small_heave_matches_series_ride_rate(reference_vehicle, heave_rate):
     mr = CornerKinematics(vehicle, axle, "left").sweep_bump(np.array([-h, 0.0, h]))[
         "spring_motion_ratio"
     ]
-    preload = (load - vehicle.mass.unsprung_mass_per_corner_kg * 9.81) / mr[1]
+    preload = (load - vehicle.mass.unsprung_mass_per_corner_kg * G) / mr[1]
     k = vehicle.setup.front.spring_rate_n_per_m
     wheel_rate = k * mr[1] ** 2 + preload * (mr[2] - mr[0]) / (2.0 * h)
     wheel_rate += 0.5 * heave_rate * mr[1] ** 2
@@ -159,12 +160,12 @@ def test_large_symmetric_load_balances_spring_and_bump_stop(reference_vehicle):
     assert s > stops.bump_clearance_m  # the stop is engaged
     design_ratio = float(corner.solve(0.0)["spring_motion_ratio"])
     sprung_static = (
-        static_corner_load_n(vehicle, "front") - vehicle.mass.unsprung_mass_per_corner_kg * 9.81
+        static_corner_load_n(vehicle, "front") - vehicle.mass.unsprung_mass_per_corner_kg * G
     )
     preload = sprung_static / design_ratio
     force = (preload + vehicle.setup.front.spring_rate_n_per_m * s
              + stops.bump_rate_n_per_m * (s - stops.bump_clearance_m))  # fmt: skip
-    unsprung_weight = vehicle.mass.unsprung_mass_per_corner_kg * 9.81
+    unsprung_weight = vehicle.mass.unsprung_mass_per_corner_kg * G
     # Zero roll: the load acts along the wheel-centre travel (z), one to one.
     assert force * float(at["spring_motion_ratio"]) == pytest.approx(
         load - unsprung_weight, rel=2e-3

@@ -16,6 +16,7 @@ from support import REFERENCE_CAR
 from fsae_mbs.mbs.road import FlatRoad, TiltingPlatform
 from fsae_mbs.mbs.tyre_force import RECORD_FIELDS, WheelContact, WheelTyre
 from fsae_mbs.tyre import Pac2002Tyre
+from fsae_mbs.units import G
 
 TIR = REFERENCE_CAR / "tyre" / "fsae_r25b_18x6-10.tir"
 FIELD = {name: i for i, name in enumerate(RECORD_FIELDS)}
@@ -42,7 +43,7 @@ def test_scalar_vertical_law_and_radius_match_the_tyre(tyre, pressure):
 def test_static_corner_load_gives_design_loaded_radius(tyre):
     """car.md: 232.45 mm loaded radius at the static corner load."""
     wheel = WheelTyre(tyre, 70e3)
-    rho = wheel.deflection(275.0 * 9.81 / 4.0)
+    rho = wheel.deflection(275.0 * G / 4.0)
     assert tyre.unloaded_radius - rho == pytest.approx(0.23245, abs=2e-5)
 
 

@@ -21,7 +21,9 @@ AUTOCROSS = REPO / "tracks" / "fsae_autocross.csv"
 
 @pytest.fixture(scope="module")
 def vehicle():
-    return load_vehicle(REPO / "vehicles" / "fsae_reference")
+    """The reference car on the tyre's test surface (road 1.0), as these checks were made;
+    the FSAE road (0.75) is the subject of test_road_friction_slows_the_lap."""
+    return load_vehicle(REPO / "vehicles" / "fsae_reference").on_road(1.0)
 
 
 @pytest.fixture(scope="module")

@@ -38,7 +38,8 @@ FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centrelin
 
 @pytest.fixture(scope="module")
 def vehicle():
-    return load_vehicle(REPO / "vehicles" / "fsae_reference")
+    """The reference car on the tyre's test surface (road 1.0), as these checks were made."""
+    return load_vehicle(REPO / "vehicles" / "fsae_reference").on_road(1.0)
 
 
 @pytest.fixture(scope="module")
@@ -158,9 +159,7 @@ def test_fsg_tyres_stay_within_what_the_tyre_can_give(fsg, vehicle):
     tyre gives at its load anywhere on a combined-slip grid (1 % for the grid), and the
     car's acceleration is within the best friction of four such tyres."""
     problem, _, baseline = fsg
-    tyre = Pac2002Tyre.from_tir(vehicle.tyre_file).with_road_friction(
-        problem.settings.road_friction
-    )
+    tyre = Pac2002Tyre.from_tir(vehicle.tyre_file).with_road_friction(problem.vehicle.road_friction)
     load_grid = np.linspace(50.0, 3000.0, 30)
     friction = _combined_friction(tyre, load_grid)
     for code in ("fl", "fr", "rl", "rr"):

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from fsae_mbs.tyre.transient import advance_slip_state, low_speed_time_constant, steady_slips
+from fsae_mbs.units import G
 
 SIGMA_K, SIGMA_A = 0.12, 0.16  # m, inside the 0.1-0.25 m of the reference tyre
 
@@ -46,7 +47,7 @@ def test_wheel_at_rest_with_a_lateral_push_stands_still(fsae):
     """A 70 kg corner at rest (vx = 0) pushed sideways by 30 % of its weight (a 17 deg
     slope) settles at a finite deflection with no drift and no oscillation left."""
     mass, fz = 70.0, 674.4
-    push = 0.3 * mass * 9.81
+    push = 0.3 * mass * G
     point = fsae.operating_point()
     sigma_k, sigma_a = point.relaxation_lengths(fz)
     dt, y, vy, u, v = 1e-3, 0.0, 0.0, 0.0, 0.0

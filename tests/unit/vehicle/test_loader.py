@@ -10,6 +10,7 @@ import pytest
 from support import REFERENCE_CAR
 
 from fsae_mbs import InputError, load_setup, load_vehicle
+from fsae_mbs.units import G
 
 
 def test_reference_car_mass_and_geometry(reference_vehicle):
@@ -19,7 +20,7 @@ def test_reference_car_mass_and_geometry(reference_vehicle):
     assert v.wheelbase_m == pytest.approx(1.550, abs=1e-9)
     assert v.front.track_m == pytest.approx(1.150, abs=1e-9)
     assert v.rear.track_m == pytest.approx(1.100, abs=1e-9)
-    loads = v.static_axle_loads_n(9.81)
+    loads = v.static_axle_loads_n(G)
     assert loads["front"] == pytest.approx(loads["rear"], rel=1e-9)
     # Adams frame (x rearward, y right) -> ISO 8855 (x forward, y left): x and y negated.
     np.testing.assert_allclose(v.mass.centre_of_mass_m, [-1.5475, 0.0, 0.2499646], atol=1e-12)
