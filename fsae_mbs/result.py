@@ -341,9 +341,11 @@ def _is_scalar(value) -> bool:
 
 def vehicle_hashes(vehicle) -> dict[str, str]:
     """``{"vehicle_hash", "setup_hash"}`` of a vehicle: its data without the set-up (and
-    without where it was loaded from), and its set-up."""
+    without where it was loaded from) with its tyre's coefficients, and its set-up."""
+    data = data_hash(vehicle, exclude=("setup", "source_dir", "extra", "tyre"))
+    tyre = getattr(vehicle, "tyre", None)
     return {
-        "vehicle_hash": data_hash(vehicle, exclude=("setup", "source_dir", "extra")),
+        "vehicle_hash": data_hash({"data": data, "tyre": getattr(tyre, "coefficients", None)}),
         "setup_hash": data_hash(vehicle.setup.to_dict()),
     }
 

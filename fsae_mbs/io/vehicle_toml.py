@@ -89,6 +89,9 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
     rotation, hardpoints = _read_hardpoint_tables(data.table("hardpoints"), folder)
     if not isinstance(setup, Setup):
         setup = load_setup(folder / BASELINE_SETUP if setup is None else setup)
+    from fsae_mbs.tyre import Pac2002Tyre
+
+    tyre_file = _read_tyre_file(data.table("tyre"), folder)
     vehicle = Vehicle(
         name=data.string("name"),
         description=data.string("description", default=""),
@@ -101,7 +104,8 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
         brakes=_read_brakes(data.table("brakes")),
         powertrain=_read_powertrain(data.table("powertrain"), folder),
         aero=_read_aero(data.table("aero")),
-        tyre_file=_read_tyre_file(data.table("tyre"), folder),
+        tyre_file=tyre_file,
+        tyre=Pac2002Tyre.from_tir(tyre_file),
         setup=setup,
         road_friction=_read_road(data),
     )

@@ -375,6 +375,8 @@ class Vehicle:
         The PAC2002 property file (all four wheels).
     setup : Setup
         The set-up in force.
+    tyre : Pac2002Tyre
+        The tyre read from ``tyre_file`` once, at load (every layer uses this object).
     road_friction : float
         Friction of the road every layer drives on, as a fraction of the tyre file's test
         surface (applied through the tyre's friction scaling); default
@@ -395,6 +397,7 @@ class Vehicle:
     setup: Setup
     description: str = ""
     road_friction: float = FSAE_ROAD_FRICTION
+    tyre: object = field(default=None, compare=False, repr=False)
     extra: Mapping[str, object] = field(default_factory=lambda: MappingProxyType({}))
 
     def with_setup(self, setup: Setup) -> Vehicle:
