@@ -1,20 +1,21 @@
-"""Paths of the test data: the reference car and the shared reference material."""
+"""Paths of the test data: the reference car and the reference data in ``tests/data``."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE_CAR = REPO / "vehicles" / "fsae_reference"
-#: The project's shared reference material sits beside the repository (as in CI).
-SHARED_REFERENCE = REPO.parent / "shared" / "reference"
+#: External reference data (MFeval tyres, tracks) with their licence notices.
+TEST_DATA = REPO / "tests" / "data"
 
 
-def shared_reference(*parts: str) -> Path:
-    """Path in ``../shared/reference``; skips the test with a reason where it is absent."""
-    path = SHARED_REFERENCE.joinpath(*parts)
-    if not path.exists():
-        pytest.skip(f"shared reference data not found at {path} (it sits beside the repo in CI)")
+def reference_data(*parts: str) -> Path:
+    """Path of a file in ``tests/data``; a missing file fails the test (never a skip).
+
+    The data ship with the repository (origins and licences: ``tests/data/README.md``).
+    """
+    path = TEST_DATA.joinpath(*parts)
+    if not path.is_file():
+        raise FileNotFoundError(f"test reference data {path} is missing (tests/data/README.md)")
     return path

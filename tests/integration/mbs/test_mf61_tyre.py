@@ -12,7 +12,7 @@ import shutil
 
 import numpy as np
 import pytest
-from support import shared_reference
+from support import reference_data
 
 from fsae_mbs import load_vehicle
 from fsae_mbs.mbs import Simulation, SimulationSettings
@@ -25,7 +25,7 @@ OWN_TYRE_LINE = 'file = "tyre/fsae_r25b_18x6-10.tir"'
 @pytest.fixture
 def mf61_car(car_copy):
     """The reference car with the MF 6.1 file as its tyre (a copy in tmp_path)."""
-    source = shared_reference("tyre", MF61_FILE)
+    source = reference_data("tyre", MF61_FILE)
     shutil.copy(source, car_copy / "tyre" / MF61_FILE)
     toml = car_copy / "vehicle.toml"
     text = toml.read_text()

@@ -6,14 +6,14 @@ import time
 from pathlib import Path
 
 import pytest
+from support import reference_data
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.teimorbit import parse_teimorbit, read_teimorbit
 
 REPO = Path(__file__).resolve().parents[3]
-SHARED_TYRE = REPO / ".." / "shared" / "reference" / "tyre"
-MF52 = SHARED_TYRE / "MFeval_MagicFormula52_Parameters.tir"
-MF61 = SHARED_TYRE / "MFeval_FSAE_Defaults_MF61.tir"
+MF52 = reference_data("tyre", "MFeval_MagicFormula52_Parameters.tir")
+MF61 = reference_data("tyre", "MFeval_FSAE_Defaults_MF61.tir")
 OWN_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
 
 SUB_TEXT = """\
@@ -51,12 +51,6 @@ $--------------------------------------------------------------------------UNITS
  -10.0  -1000.0
  10.0   1000.0
 """
-
-
-def require(path: Path) -> Path:
-    if not path.exists():
-        pytest.skip(f"reference data not found at {path} (shared/ must sit beside the repo)")
-    return path
 
 
 def test_sub_file_keeps_repeated_blocks_in_order():
@@ -136,20 +130,20 @@ def test_missing_file_is_an_input_error(tmp_path):
 
 
 def test_reference_tir_files_parse():
-    """The MFeval example files (shared/reference/tyre) read with their known values."""
-    mf52 = read_teimorbit(require(MF52))
+    """The MFeval example files (tests/data/tyre) read with their known values."""
+    mf52 = read_teimorbit(MF52)
     assert mf52.block("MODEL")["FITTYP"] == 6
     assert mf52.block("VERTICAL")["FNOMIN"] == 9416.6
     assert mf52.block("SHAPE").table.column("width") == [0.0, 0.4, 0.9, 1.0]
     assert mf52.block("LATERAL_COEFFICIENTS").lines["PCY1"] > 0
-    mf61 = read_teimorbit(require(MF61))
+    mf61 = read_teimorbit(MF61)
     assert mf61.block("MODEL")["TYRESIDE"] == "Left"
     assert mf61.block("OPERATING_CONDITIONS")["NOMPRES"] == 85000
 
 
 def test_parsing_a_tir_file_takes_well_under_5_ms():
     """Issue 3: parsing a .tir file < 5 ms (best of 20 on this shared machine)."""
-    path = OWN_TIR if OWN_TIR.exists() else require(MF61)
+    path = OWN_TIR
     best = float("inf")
     for _ in range(20):
         start = time.perf_counter()

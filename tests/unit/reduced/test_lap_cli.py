@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from support import reference_data
 
 from fsae_mbs.cli import main
 from fsae_mbs.reduced.lap_command import parse_variation
@@ -15,7 +16,7 @@ from fsae_mbs.reduced.lap_command import parse_variation
 REPO = Path(__file__).resolve().parents[3]
 VEHICLE = REPO / "vehicles" / "fsae_reference"
 TRACKS = REPO / "tracks"
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = reference_data("tracks", "amz_fssim_FSG_centreline.csv")
 
 
 def run_json(capsys, *args) -> dict:
@@ -36,8 +37,6 @@ def test_json_report_of_the_acceleration_run(capsys):
 
 
 def test_fsg_lap_command(capsys):
-    if not FSG.is_file():
-        pytest.skip(f"shared reference track not found: {FSG}")
     report = run_json(capsys, FSG, VEHICLE)
     assert report["closed"] is True
     assert report["distance_m"] == pytest.approx(307.9, abs=0.5)

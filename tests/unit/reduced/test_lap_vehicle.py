@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import reference_data
 
 from fsae_mbs import load_vehicle
 from fsae_mbs.kinematics import axle_metrics
@@ -15,7 +16,7 @@ from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.units import RPM, G
 
 REPO = Path(__file__).resolve().parents[3]
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = reference_data("tracks", "amz_fssim_FSG_centreline.csv")
 AUTOCROSS = REPO / "tracks" / "fsae_autocross.csv"
 
 
@@ -122,9 +123,7 @@ def test_launch_and_gearing(car):
 
 # -- laps ----------------------------------------------------------------------------------
 def test_fsg_centreline_laps(envelope):
-    """The shared FSG centreline: a periodic lap inside the envelope at every point."""
-    if not FSG.is_file():
-        pytest.skip(f"shared reference track not found: {FSG}")
+    """The AMZ FSG centreline: a periodic lap inside the envelope at every point."""
     result = simulate_lap(envelope, load_track(FSG))
     check_inside_envelope(result)
     assert result.speed_m_per_s.min() > 5.0

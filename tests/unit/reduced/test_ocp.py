@@ -2,8 +2,8 @@
 
 - On a circle the optimal-control speed equals the steady-state limit of the same model.
 - Left and right circles give the same lap (the car is symmetric).
-- On the shared FSG track the optimal lap is not slower than the quasi-static lap on the
-  centreline, and no tyre works beyond its own friction peak.
+- On the AMZ FSG track (tests/data/tracks) the optimal lap is not slower than the
+  quasi-static lap on the centreline, and no tyre works beyond its own friction peak.
 - Freed set-up parameters never lose time against the set-up, and warm starts help.
 - A solve that fails returns IPOPT's status and the last iterate, never a lap time.
 """
@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import reference_data
 
 pytest.importorskip("casadi")
 
@@ -33,7 +34,7 @@ from fsae_mbs.reduced.track import Track, load_track  # noqa: E402
 from fsae_mbs.tyre.pac2002 import Pac2002Tyre  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = reference_data("tracks", "amz_fssim_FSG_centreline.csv")
 
 
 @pytest.fixture(scope="module")
@@ -121,8 +122,6 @@ def test_unknown_free_group_is_an_input_error(vehicle, models):
 
 @pytest.fixture(scope="module")
 def fsg(vehicle, models):
-    if not FSG.is_file():
-        pytest.skip(f"shared track {FSG} not present (shared/ is a sibling of the repo)")
     track = load_track(FSG, step_m=1.0)
     problem = MinimumLapTimeProblem(vehicle, track, OcpSettings(step_m=2.0), metamodels=models)
     quasi_static = simulate_lap(vehicle, problem.track)

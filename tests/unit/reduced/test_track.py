@@ -6,12 +6,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import reference_data
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.reduced import Track, load_track
 
-SHARED = Path(__file__).resolve().parents[3] / ".." / "shared" / "reference" / "tracks"
-FSG = SHARED / "amz_fssim_FSG_centreline.csv"
+FSG = reference_data("tracks", "amz_fssim_FSG_centreline.csv")
+CATALUNYA = reference_data("tracks", "fastest_lap_catalunya.csv")
 HEADER = "# x_m,y_m,w_tr_right_m,w_tr_left_m"
 
 
@@ -115,15 +116,26 @@ def test_heading_agrees_with_positions_and_curvature():
 
 
 def test_fsg_centreline_loads():
-    """Shared reference: 308 points 1 m apart, 307.9 m lap (tracks/README.md), clockwise."""
-    if not FSG.is_file():
-        pytest.skip(f"shared reference track not found: {FSG}")
+    """AMZ FSG centreline: 308 points 1 m apart, 307.9 m lap, clockwise (tests/data/tracks)."""
     track = load_track(FSG)
     assert track.closed
     assert track.length_m == pytest.approx(307.9, abs=0.5)
     assert track.total_turning_rad == pytest.approx(-2 * np.pi)
     assert np.all((track.width_left_m > 1.0) & (track.width_right_m > 1.0))
     assert np.abs(track.curvature_1_per_m).max() < 0.3  # no radius under ~3.3 m
+
+
+def test_catalunya_centreline_loads():
+    """A full-size circuit (fastest-lap's Circuit de Catalunya, tests/data/tracks): 4634 m
+    by its origin, one clockwise turn, a road 11-21 m wide; its slowest corner is a hairpin
+    of more than 10 m radius, so smoothing must not invent tighter ones."""
+    track = load_track(CATALUNYA)
+    assert track.closed
+    assert track.length_m == pytest.approx(4634.0, rel=0.002)
+    assert track.total_turning_rad == pytest.approx(-2 * np.pi)
+    total_width = track.width_left_m + track.width_right_m
+    assert total_width.min() > 11.0 and total_width.max() < 21.5
+    assert np.abs(track.curvature_1_per_m).max() < 0.1
 
 
 # -- refused files: the error names the row -----------------------------------------------

@@ -5,26 +5,17 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from support import reference_data
 
 from fsae_mbs.tyre import Pac2002Tyre
 
 REPO = Path(__file__).resolve().parents[3]
-#: CI clones the repo into another folder with shared/ as a sibling of the repo.
-SHARED_TYRE = REPO / ".." / "shared" / "reference" / "tyre"
 OWN_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
-
-
-def shared_file(name: str) -> Path:
-    """A file of shared/reference/tyre, or skip the test with the reason."""
-    path = SHARED_TYRE / name
-    if not path.exists():
-        pytest.skip(f"reference data {name} not found in {SHARED_TYRE.resolve()}")
-    return path
 
 
 @pytest.fixture(scope="session")
 def mf52_path() -> Path:
-    return shared_file("MFeval_MagicFormula52_Parameters.tir")
+    return reference_data("tyre", "MFeval_MagicFormula52_Parameters.tir")
 
 
 @pytest.fixture(scope="session")
@@ -36,12 +27,12 @@ def mf52(mf52_path) -> Pac2002Tyre:
 @pytest.fixture(scope="session")
 def mf61() -> Pac2002Tyre:
     """The MFeval MF 6.1 FSAE-size tyre with pressure terms (TYRESIDE Left)."""
-    return Pac2002Tyre.from_tir(shared_file("MFeval_FSAE_Defaults_MF61.tir"))
+    return Pac2002Tyre.from_tir(reference_data("tyre", "MFeval_FSAE_Defaults_MF61.tir"))
 
 
 @pytest.fixture(scope="session")
 def reference_csv() -> Path:
-    return shared_file("mf52_reference_points.csv")
+    return reference_data("tyre", "mf52_reference_points.csv")
 
 
 @pytest.fixture(scope="session")

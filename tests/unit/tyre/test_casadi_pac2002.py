@@ -3,7 +3,7 @@
 Both implement the same equations; they must agree to round-off. Checked on a grid of
 load, slip ratio, slip angle and camber spanning the operating ranges, combined slip
 included, for the reference FSAE tyre (FITTYP 6 + pressure terms), the MF 5.2 truck file
-and the MF 6.1 FSAE file of the shared reference data (``shared/reference/tyre``).
+and the MF 6.1 FSAE file of MFeval's example set (``tests/data/tyre``).
 """
 
 from __future__ import annotations
@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import reference_data
 
 ca = pytest.importorskip("casadi")
 
@@ -19,7 +20,6 @@ from fsae_mbs.tyre.casadi_pac2002 import tyre_force_function  # noqa: E402
 from fsae_mbs.tyre.pac2002 import Pac2002Tyre  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
-SHARED_TYRES = REPO / ".." / "shared" / "reference" / "tyre"
 REFERENCE_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
 
 RELATIVE_TOLERANCE = 1e-6  # issue 7: the two tyres agree to 1e-6 relative
@@ -59,11 +59,8 @@ def test_reference_tyre_matches_numpy_tyre_with_road_friction_and_pressure():
 @pytest.mark.parametrize(
     "name", ["MFeval_MagicFormula52_Parameters.tir", "MFeval_FSAE_Defaults_MF61.tir"]
 )
-def test_shared_property_files_match_numpy_tyre(name):
-    path = SHARED_TYRES / name
-    if not path.is_file():
-        pytest.skip(f"shared reference tyre {path} not present (shared/ is a sibling of the repo)")
-    tyre = Pac2002Tyre.from_tir(path)
+def test_mfeval_property_files_match_numpy_tyre(name):
+    tyre = Pac2002Tyre.from_tir(reference_data("tyre", name))
     _compare(tyre)
     _compare(tyre.for_side("left"))
     _compare(tyre.for_side("right"))

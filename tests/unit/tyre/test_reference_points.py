@@ -1,4 +1,4 @@
-"""PAC2002 against MFeval 4.3 reference points (shared/reference/tyre).
+"""PAC2002 against MFeval 4.3 reference points (``tests/data/tyre``; docs/validation.md).
 
 Source: ``mf52_reference_points.csv``, MFeval 4.3 (validated by its author against TNO
 MF-Tyre) on ``MFeval_MagicFormula52_Parameters.tir`` with alpha* = tan(alpha),

@@ -3,8 +3,8 @@
 Reference: ``Pac2002Tyre.vertical_force``, ``vertical_stiffness``, ``deflection`` /
 ``loaded_radius``, ``effective_rolling_radius`` and ``evaluate(...).kxk``, the numpy
 definitions the multibody model's per-step copies (``OperatingPoint``) must reproduce to
-1e-9 relative. Files: the package's FSAE tyre, the MFeval MF 5.2 and MF 6.1 files (shared
-reference, skipped where absent), and the FSAE tyre with the terms all three files leave
+1e-9 relative. Files: the package's FSAE tyre, the MFeval MF 5.2 and MF 6.1 files
+(``tests/data/tyre``), and the FSAE tyre with the terms all three files leave
 at their neutral values switched on (Q_FZ2, Q_RE0, Q_V1, PPX2, LKX), so every term is
 exercised.
 """
