@@ -3,7 +3,7 @@
     python benchmarks/bench_lapsim.py
 
 Targets: one lap of a 1 km track at 0.5 m resolution within 50 ms once the envelope is
-built; the envelope within 2 s; the whole ``fsae-mbs lap`` command on the shared FSG
+built; the envelope within 2 s; the whole ``fsae-mbs lap`` command on the AMZ FSG
 centreline within 3 s. Also prints the reference car's lap times on the shipped tracks.
 """
 
@@ -23,7 +23,7 @@ from fsae_mbs.tyre import Pac2002Tyre
 
 REPO = Path(__file__).resolve().parents[1]
 VEHICLE = REPO / "vehicles" / "fsae_reference"
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 TRACKS = [REPO / "tracks" / name for name in
           ("fsae_acceleration.csv", "fsae_skidpad.csv", "fsae_autocross.csv")]  # fmt: skip
 

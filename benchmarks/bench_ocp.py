@@ -1,4 +1,4 @@
-"""Benchmark of the minimum-lap-time optimal control (issue 7) on the shared FSG track.
+"""Benchmark of the minimum-lap-time optimal control (issue 7) on the AMZ FSG track.
 
 Run: ``python benchmarks/bench_ocp.py [--schemes] [--solvers]``. One core: the script pins
 itself to CPU 0 and sets the BLAS/OpenMP thread counts to 1 before numpy and CasADi load.
@@ -29,7 +29,7 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 VEHICLE_DIR = REPO / "vehicles" / "fsae_reference"
 TIME_LIMIT_S = 20.0  #: issue 7: optimal status in at most 20 s of wall time on one core
 
@@ -40,7 +40,7 @@ def main() -> int:
     parser.add_argument("--solvers", action="store_true", help="MUMPS against SPRAL")
     args = parser.parse_args()
     if not FSG.is_file():
-        print(f"shared track {FSG} not found (shared/ must be a sibling of the repo)")
+        print(f"track {FSG} not found (it ships in tests/data/tracks)")
         return 1
     started = time.perf_counter()
     from fsae_mbs.io.vehicle_toml import load_vehicle

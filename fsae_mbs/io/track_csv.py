@@ -13,7 +13,7 @@ the common open minimum-lap-time convention):
 Other ``# key = value`` comment lines are directives: ``closed`` (true/false), ``name``
 and ``sectors_m`` (comma-separated sector boundaries along the track, m).
 
-Frame: x, y in any fixed ground frame (x east, y north for the shared tracks); curvature
+Frame: x, y in any fixed ground frame (x east, y north for tests/data/tracks); curvature
 positive for a left turn (anticlockwise). Only the numbers are read and checked here
 (columns, finite values, row by row); the geometry is checked where the track is built
 (:mod:`fsae_mbs.reduced.track`).

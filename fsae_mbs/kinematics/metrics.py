@@ -31,8 +31,8 @@ right wheels of a symmetric car give equal numbers):
   bump steer ``d toe / d travel`` (deg/mm; positive = toes in in bump). Wheel travel is
   positive in bump.
 - spring motion ratio: coil-over compression per wheel travel (damper / wheel), so the
-  wheel rate is ``K_w = K_s MR^2`` (methods.md; its "wheel / damper" wording is the
-  inverse of this formula, which is kept). Anti-roll motion ratio: the droplink pick-up's
+  wheel rate is ``K_w = K_s MR^2`` (docs/conventions.md, Kinematics signs, on texts that
+  call the inverse the motion ratio). Anti-roll motion ratio: the droplink pick-up's
   movement along the droplink per wheel travel.
 - roll (ISO 8855) positive rolls the right side down, as in a left turn. Roll camber is
   ``d camber / d roll`` of the outer (right) wheel, road-referenced (positive = the outer

@@ -4,7 +4,7 @@ Frame: the ground frame of :mod:`fsae_mbs.mbs.road` (ISO 8855 axes; origin on th
 ground plane under the car's centre of mass at the start). Body frames are parallel to the
 vehicle axes at design, with their origin at the body's centre of mass. SI units.
 
-Topology (one suspension degree of freedom per corner plus wheel spin, as methods.md 1):
+Topology (one suspension degree of freedom per corner plus wheel spin; docs/procedures.md):
 
 - chassis, four uprights and four rockers: rigid bodies on Euler-parameter nodes;
 - per upright five massless links of constant length (four wishbone arms, tie rod or
@@ -139,7 +139,7 @@ class Model:
 def arb_coupling_rate(vehicle, axle: str) -> float:
     """Rate of the anti-roll coupling on the sum of the rocker rotations, N m/rad.
 
-    Reading of the topology (car.md, as the kinematics package): one lever on the torsion
+    Reading of the topology (docs/reference_car.md, as the kinematics): one lever on the torsion
     bar at ``arb_bend``, linked to both rockers by droplinks; at the baseline anti-roll
     rocker height h0 the droplink, rocker pick-up arm and bar lever form a parallelogram,
     so in roll (both rockers turning alike about their mirrored axes) the lever turns with

@@ -103,7 +103,7 @@ CHANNELS = tuple(channel_names())
 
 
 def four_slope_force(damper, v: float) -> float:
-    """Scalar four-slope damper force (methods.md 4), N, rebound (extension) positive."""
+    """Scalar four-slope damper force (docs/procedures.md), N, rebound (extension) positive."""
     v0r, v0b = damper.knee_rebound_m_per_s, -damper.knee_bump_m_per_s
     if v > v0r:
         return damper.rebound_high * (v - v0r) + damper.rebound_low * v0r

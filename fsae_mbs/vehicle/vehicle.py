@@ -76,7 +76,7 @@ class Hardpoint:
 
 @dataclass(frozen=True)
 class FourSlopeDamper:
-    """Four-slope damper curve (methods.md section 4), rebound (extension) positive.
+    """Four-slope damper curve (docs/procedures.md), rebound (extension) positive.
 
     Attributes
     ----------

@@ -1,11 +1,11 @@
 """FSAE events on the full-vehicle multibody model (quick variants), checking physics.
 
-- tilt: the normal forces sum to m g cos(theta) (quasi-static platform; methods.md s. 2);
+- tilt: the normal forces sum to m g cos(theta) (quasi-static platform; docs/procedures.md);
 - brake: a higher front brake balance locks the front wheels earlier;
 - acceleration: the photocell time matches the driver's trace, up-shifts at the shift speed;
 - skidpad: lateral acceleration = v^2 / R of the driving line;
 - Ackermann: tau_s = l / R / steering-wheel angle agrees with the model's own road-wheel
-  angles (steer_fl/fr_deg channels) and car.md's "about 0.18";
+  angles (steer_fl/fr_deg channels) and the assumed ratio of about 0.18 (docs/reference_car.md);
 - step steer: K_us = slope - l g / v^2 of its own points.
 """
 
@@ -83,7 +83,7 @@ def test_ackermann_steering_ratio(vehicle):
     summary = run_event("ackermann", vehicle, quick=True).summary
     assert summary["passed"], summary["reason"]
     assert summary["tau_s"] == pytest.approx(summary["tau_s_measured"], rel=0.03)
-    assert summary["tau_s"] == pytest.approx(0.18, rel=0.1)  # car.md: about 0.18
+    assert summary["tau_s"] == pytest.approx(0.18, rel=0.1)  # assumed steering: about 0.18
 
 
 def test_step_steer_k_us_is_its_slope_minus_l_g_over_v2(vehicle):

@@ -1,7 +1,8 @@
 """Anti-roll bar lever, heave spring and differential type act as their physics says.
 
-References: car.md (a longer anti-roll rocker lever stiffens the anti-roll system; the bar
-rate G pi d^4 / 32 L); a third spring between the rockers stiffens heave only; a spool
+References: the package's lever law, a longer anti-roll lever stiffer (the source reads it
+the other way: docs/reference_car.md, Anti-roll bars), the bar rate G pi d^4 / 32 L;
+a third spring between the rockers stiffens heave only; a spool
 turns both rear wheels alike; a limited-slip unit's packs, while slipping, make the wheel
 torques differ by twice its locking torque.
 """
@@ -25,7 +26,7 @@ def _turn(vehicle, driver_cls, end=4.0):
 
 def test_arb_rate_follows_bar_and_lever(reference_vehicle):
     bar = reference_vehicle.front.arb.torsional_rate_nm_per_rad
-    assert bar == pytest.approx(80e9 * np.pi * 0.008**4 / (32 * 0.200))  # car.md
+    assert bar == pytest.approx(80e9 * np.pi * 0.008**4 / (32 * 0.200))  # steel bar, 8 x 200 mm
     base = arb_coupling_rate(reference_vehicle, "front")
     longer = reference_vehicle.with_setup(
         reference_vehicle.setup.with_values({"front.arb_rocker_lever_m": 0.075})

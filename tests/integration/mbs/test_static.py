@@ -26,7 +26,7 @@ def test_loads_sum_to_weight_and_split_by_centre_of_mass(reference_vehicle):
     # design position is the static position: the suspension sits at zero travel
     for wheel in static.wheels.values():
         assert abs(wheel["wheel_travel_mm"]) < 1e-3
-    # ride heights: the tabulated ride_height points (car.md: 151 / 131 mm) on tyres loaded
+    # ride heights: the tabulated ride_height points (151 / 131 mm) on tyres loaded
     # to the static corner load give the design loaded radius (tyre file: 232.45 mm)
     assert static.axles["front"]["ride_height_mm"] == pytest.approx(151.0, abs=0.01)
     assert static.axles["rear"]["ride_height_mm"] == pytest.approx(131.0, abs=0.01)

@@ -1,5 +1,5 @@
-"""Channel controls and end conditions, checked against their definitions (methods.md s. 2,
-Adams/Car event builder semantics: step, ramp, relative values, grouped end conditions)."""
+"""Channel controls and end conditions, checked against their definitions (docs/procedures.md,
+Mini-events; Adams/Car semantics: step, ramp, relative values, grouped end conditions)."""
 
 import math
 

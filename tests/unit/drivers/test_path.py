@@ -1,5 +1,5 @@
 """Path geometry: arcs close on themselves, curvature 1/R, signed offsets, ordered tracking
-of a self-crossing figure of eight (FSAE skidpad geometry, methods.md section 2)."""
+of a self-crossing figure of eight (FSAE skidpad geometry, docs/procedures.md)."""
 
 import math
 

@@ -44,7 +44,7 @@ def test_setup_camber_and_toe_hold_at_design(reference_vehicle, axle, side, camb
 def test_negative_camber_needs_an_outboard_shim_and_toe_in_a_shorter_front_tie_rod(
     reference_vehicle,
 ):
-    """Front tie rods sit ahead of the wheel centre (car.md: tierod_outer x 689.3 <
+    """Front tie rods sit ahead of the wheel centre (front table: tierod_outer x 689.3 <
     wheel_center x 772.5 in the Adams frame), so pulling them in (shorter) toes in."""
     vehicle = _with_alignment(reference_vehicle, "front", -2.0, 0.3)
     for side in ("left", "right"):
@@ -64,7 +64,7 @@ def test_chassis_points_unchanged_and_upright_points_moved(reference_vehicle):
         assert np.array_equal(geometry.points[name], table[name]), name
     for name in ("lca_outer", "uca_outer", "tierod_outer", "prod_outboard"):
         assert np.linalg.norm(geometry.points[name] - table[name]) > 1e-4, name
-    # The wheel centre stays at the design height (the loaded radius, car.md).
+    # The wheel centre stays at the design height (the loaded radius, docs/reference_car.md).
     assert geometry.points["wheel_center"][2] == pytest.approx(0.23245, abs=1e-12)
     assert set(table) <= set(geometry.points)
 
@@ -82,7 +82,7 @@ def test_link_lengths_reported(reference_vehicle):
         "lca_front", "lca_rear", "uca_front", "uca_rear", "tierod", "pushrod", "droplink",
     }  # fmt: skip
     p = reference_vehicle.front.points("left")
-    # car.md front table: lca_front (641.5, 245, 151) -> lca_outer (763.5, 529, 161) mm.
+    # front hardpoint table: lca_front (641.5, 245, 151) -> lca_outer (763.5, 529, 161) mm.
     assert geometry.link_lengths["lca_front"] == pytest.approx(
         np.sqrt(122.0**2 + 284.0**2 + 10.0**2) * 1e-3, rel=1e-12
     )

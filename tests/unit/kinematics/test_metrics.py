@@ -1,10 +1,10 @@
 """Kinematic metrics: hand-computed values, a closed-form mechanism, mirror symmetry,
 rates against finite differences, and roll behaviour.
 
-Reference values: the design hardpoints of car.md (front table) worked by hand below; a
+Reference values: the design hardpoints (front table) worked by hand below; a
 parallel, equal-length double wishbone whose upright only translates (no camber, toe,
 caster or KPI change; half-track change and roll-centre height in closed form); the
-steering ratio of about 0.18 near centre (car.md, "Assumed data"); methods.md section 6:
+steering ratio of about 0.18 near centre (docs/reference_car.md, Assumed data); docs/procedures.md:
 K_w = K_s MR^2 and K_roll = 0.5 K_w t^2 (plus the anti-roll bar).
 """
 
@@ -31,7 +31,7 @@ from fsae_mbs.vehicle import Hardpoint
 
 
 def test_design_steering_axis_of_the_reference_front_by_hand(reference_vehicle):
-    """car.md front right (Adams frame, mm): lca_outer (763.5, 529, 161), uca_outer
+    """Front right hardpoints (Adams frame, mm): lca_outer (763.5, 529, 161), uca_outer
     (778.5, 513, 310), wheel_center (772.5, 575, 232.45); ground z = 0.
 
     Upper joint 15 mm rearward and 16 mm inboard over 149 mm height; the axis meets the
@@ -125,7 +125,7 @@ def test_left_steer_turns_both_wheels_left(reference_vehicle):
 
 
 def test_steering_ratio_near_car_md(reference_vehicle):
-    """car.md: front road-wheel / steering-wheel angle about 0.18 near centre."""
+    """Assumed steering: front road-wheel / steering-wheel angle about 0.18 near centre."""
     assert steering_ratio(reference_vehicle) == pytest.approx(0.18, rel=0.05)
 
 
@@ -179,7 +179,7 @@ def test_roll_camber_is_bump_camber_minus_roll(reference_vehicle, axle):
 
 @pytest.mark.parametrize("axle", ["front", "rear"])
 def test_roll_travel_and_spring_roll_stiffness(reference_vehicle, axle):
-    """Wheel travel ~ +-t/2 sin(phi); spring roll stiffness ~ 0.5 K_w t^2 (methods.md)."""
+    """Wheel travel ~ +-t/2 sin(phi); spring roll stiffness ~ 0.5 K_w t^2 (docs/procedures.md)."""
     track = reference_vehicle.axle(axle).track_m
     phi = np.radians(1.0)
     roll = sweep_roll(reference_vehicle, axle, np.array([phi]))
@@ -238,6 +238,6 @@ def test_axle_metrics_keys_and_design_values(reference_vehicle):
     assert metrics["roll_stiffness_nm_per_deg"] == pytest.approx(
         metrics["spring_roll_stiffness_nm_per_deg"] + metrics["arb_roll_stiffness_nm_per_deg"]
     )
-    # Baseline set-up: zero static camber and toe (car.md).
+    # Baseline set-up: zero static camber and toe (docs/reference_car.md).
     assert abs(metrics["camber_deg"]) < 0.01 and abs(metrics["toe_deg"]) < 0.01
     assert "steering_ratio" not in axle_metrics(reference_vehicle, "rear")

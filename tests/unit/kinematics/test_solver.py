@@ -1,6 +1,6 @@
 """Corner solver: link lengths held, rigid upright, convergence, errors that name the link.
 
-Physics: every link of the mechanism is rigid (methods.md section 1: inextensible links
+Physics: every link of the mechanism is rigid (docs/procedures.md: inextensible links
 with spherical ends), so all its lengths and the upright's shape must hold over every
 sweep; a mechanism that cannot reach must say which link, never return NaN.
 """

@@ -1,10 +1,10 @@
 """The shipped reference FSAE tyre meets the targets of the methods (issue 3).
 
-Targets: shared/reference/methods.md section 5 "Tyre" (an R25B-class 18 in. slick on a
+Targets: docs/reference_car.md, "Tyre file" (an R25B-class 18 in. slick on a
 10 in. rim; a plausible synthetic fit, not measured data). Tolerances are stated per
 test; where the target is a range the range is the test. Loaded radius: the reference
 car's wheel centres stand at 232.45 mm at the static corner load 275 kg * 9.81 / 4
-(shared/reference/car.md).
+(docs/reference_car.md, Hardpoints).
 """
 
 from __future__ import annotations
@@ -93,7 +93,7 @@ def test_rolling_resistance(fsae):
 
 
 def test_loaded_radius_at_the_static_corner_load(fsae):
-    """car.md: wheel centres at 232.45 mm at design: +-0.05 mm at 674.4 N and 70 kPa."""
+    """Wheel centres at 232.45 mm at design: +-0.05 mm at 674.4 N and 70 kPa."""
     assert fsae.loaded_radius(STATIC_LOAD_N) == pytest.approx(0.23245, abs=5e-5)
 
 
@@ -112,6 +112,6 @@ def test_higher_pressure_shrinks_the_contact_patch(fsae):
 
 
 def test_road_at_three_quarters_of_the_test_surface(fsae):
-    """methods.md: the events' road has 0.75 of the file's friction (through LMUX/LMUY)."""
+    """docs/procedures.md: the events' road has 0.75 of the file's friction (through LMUX/LMUY)."""
     road = fsae.with_road_friction(0.75)
     assert metrics.lateral_peak(road, 700.0).mu == pytest.approx(0.75 * 2.5, abs=0.05)

@@ -163,7 +163,7 @@ def test_mf61_camber_stiffness_from_pky6(mf61):
 
 
 def test_fsae_pressure_raises_stiffness_and_lowers_grip(fsae):
-    """methods.md Tyre: 70 -> 100 kPa lowers peak grip, raises cornering and vertical stiffness."""
+    """70 -> 100 kPa lowers peak grip, raises cornering and vertical stiffness (tyre targets)."""
     assert (
         metrics.lateral_peak(fsae, 1000.0, pressure=100e3).mu
         < metrics.lateral_peak(fsae, 1000.0, pressure=70e3).mu

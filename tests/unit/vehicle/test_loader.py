@@ -14,7 +14,7 @@ from fsae_mbs import InputError, load_setup, load_vehicle
 
 def test_reference_car_mass_and_geometry(reference_vehicle):
     v = reference_vehicle
-    # car.md: 275 kg, wheelbase 1550 mm, tracks 1150 / 1100 mm, CoM 50/50 front/rear.
+    # docs/reference_car.md: 275 kg, wheelbase 1550 mm, tracks 1150 / 1100 mm, CoM 50/50 front/rear.
     assert v.mass.total_mass_kg == 275.0
     assert v.wheelbase_m == pytest.approx(1.550, abs=1e-9)
     assert v.front.track_m == pytest.approx(1.150, abs=1e-9)
@@ -29,7 +29,7 @@ def test_reference_car_mass_and_geometry(reference_vehicle):
 
 
 def test_inertia_is_taken_about_the_centre_of_mass(reference_vehicle):
-    # car.md: removing the parallel-axis terms from the listed origin tensor gives about
+    # Removing the parallel-axis terms from the listed origin tensor gives about
     # Ixx 40.0, Iyy 185.0, Izz 195.0 kg m^2 about the centre of mass, products near zero.
     inertia = reference_vehicle.mass.inertia_kg_m2
     np.testing.assert_allclose(np.diag(inertia), [40.0, 185.0, 195.0], atol=0.01)
@@ -52,7 +52,7 @@ def test_sprung_and_unsprung_parts_add_up(reference_vehicle):
 
 def test_baseline_setup_in_si(reference_vehicle):
     s = reference_vehicle.setup
-    # car.md baseline: 70 kPa, 350 lb/in = 61294.4 N/m, lever 0.050 m, balance 62 %.
+    # docs/reference_car.md baseline: 70 kPa, 350 lb/in = 61294.4 N/m, lever 0.050 m, balance 62 %.
     assert s.front.tyre_pressure_pa == 70_000.0
     assert s.rear.spring_rate_n_per_m == pytest.approx(350 * 175.126835, rel=1e-6)
     assert s.front.arb_rocker_lever_m == 0.050

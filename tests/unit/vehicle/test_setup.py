@@ -62,7 +62,7 @@ def test_damper_clicks_parse_and_print():
 
 def test_four_slope_damper_is_continuous_and_piecewise_linear(reference_vehicle):
     damper = reference_vehicle.damper("front")
-    # methods.md section 4: continuous at the knees, slopes r_bl, r_bh, r_rl, r_rh.
+    # docs/procedures.md, Four-slope damper: continuous at the knees, slopes r_bl, r_bh, r_rl, r_rh.
     for knee, low in (
         (damper.knee_rebound_m_per_s, damper.rebound_low),
         (-damper.knee_bump_m_per_s, damper.bump_low),
