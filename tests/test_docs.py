@@ -13,7 +13,7 @@ import subprocess
 import pytest
 from support import REPO
 
-OUTSIDE = re.compile(r"(?<![\w/])(methods\.md|car\.md)|\.\./shared|shared/reference")
+OUTSIDE = re.compile(r"(?<![\w/])(methods|car)\.md|\.\./shared|shared/reference", re.IGNORECASE)
 CITATION = re.compile(r"docs/(\w+)\.md`?,[\s#\"]*([A-Z][\w\- ]*)")
 #: Rooms being restructured when docs/ was written; their citations move with that work.
 PENDING = ("fsae_mbs/events/", "fsae_mbs/reduced/")

@@ -214,7 +214,7 @@ def test_negative_camber_raises_the_cornering_limit(vehicle, tyre, envelope):
 
 
 def test_higher_pressure_lowers_grip(vehicle, tyre, envelope):
-    """Methods.md s. 5: 70 -> 100 kPa shrinks the contact patch and lowers peak grip."""
+    """Tyre targets: 70 -> 100 kPa shrinks the contact patch and lowers peak grip."""
     hard = envelope_with(vehicle, tyre, {"front.tyre_pressure_kpa": 100.0,
                                          "rear.tyre_pressure_kpa": 100.0})  # fmt: skip
     assert hard.ay_max(10.0) < envelope.ay_max(10.0)
