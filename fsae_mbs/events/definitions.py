@@ -32,7 +32,7 @@ from fsae_mbs.drivers import (
 from fsae_mbs.units import KPH
 from fsae_mbs.vehicle.vehicle import FSAE_ROAD_FRICTION
 
-#: The FSAE events' road, as every layer's default (docs/procedures.md, Road)
+#: The FSAE events' road, every layer's default (docs/procedures.md, Road friction of the events)
 ROAD_FRICTION = FSAE_ROAD_FRICTION
 
 

@@ -140,7 +140,7 @@ class Model:
 def arb_coupling_rate(vehicle, axle: str) -> float:
     """Rate of the anti-roll coupling on the sum of the rocker rotations, N m/rad.
 
-    Reading of the topology (docs/reference_car.md, as the kinematics): one lever on the torsion
+    Reading of the topology (docs/fsae_reference.md, as the kinematics): one lever on the torsion
     bar at ``arb_bend``, linked to both rockers by droplinks; at the baseline anti-roll
     rocker height h0 the droplink, rocker pick-up arm and bar lever form a parallelogram,
     so in roll (both rockers turning alike about their mirrored axes) the lever turns with

@@ -5,7 +5,7 @@
 - acceleration: the photocell time matches the driver's trace, up-shifts at the shift speed;
 - skidpad: lateral acceleration = v^2 / R of the driving line;
 - Ackermann: tau_s = l / R / steering-wheel angle agrees with the model's own road-wheel
-  angles (steer_fl/fr_deg channels) and the assumed ratio of about 0.18 (docs/reference_car.md);
+  angles (steer_fl/fr_deg channels) and the assumed ratio of about 0.18 (docs/fsae_reference.md);
 - step steer: K_us = slope - l g / v^2 of its own points.
 """
 

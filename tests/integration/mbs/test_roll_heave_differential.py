@@ -1,7 +1,7 @@
 """Anti-roll bar lever, heave spring and differential type act as their physics says.
 
 References: the package's lever law, a longer anti-roll lever stiffer (the source reads it
-the other way: docs/reference_car.md, Anti-roll bars), the bar rate G pi d^4 / 32 L;
+the other way: docs/fsae_reference.md, Anti-roll bars), the bar rate G pi d^4 / 32 L;
 a third spring between the rockers stiffens heave only; a spool
 turns both rear wheels alike; a limited-slip unit's packs, while slipping, make the wheel
 torques differ by twice its locking torque.

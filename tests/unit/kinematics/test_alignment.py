@@ -64,7 +64,7 @@ def test_chassis_points_unchanged_and_upright_points_moved(reference_vehicle):
         assert np.array_equal(geometry.points[name], table[name]), name
     for name in ("lca_outer", "uca_outer", "tierod_outer", "prod_outboard"):
         assert np.linalg.norm(geometry.points[name] - table[name]) > 1e-4, name
-    # The wheel centre stays at the design height (the loaded radius, docs/reference_car.md).
+    # The wheel centre stays at the design height (the loaded radius, docs/fsae_reference.md).
     assert geometry.points["wheel_center"][2] == pytest.approx(0.23245, abs=1e-12)
     assert set(table) <= set(geometry.points)
 

@@ -1,6 +1,6 @@
 """Elastic axle model: normal loads -> ride height and roll.
 
-References: the design position at the static corner loads (docs/reference_car.md: points at
+References: the design position at the static corner loads (docs/fsae_reference.md: points at
 z = 151 mm front, 131 mm rear; static loads from the centre of mass); ISO 8855 roll sign;
 and, for a small antisymmetric load, the series roll stiffness of suspension and tyres,
 K = 1 / (1 / K_susp + 1 / (0.5 k_tyre t^2)) with K_susp = 0.5 K_w t^2 + bar (docs/procedures.md,
@@ -29,7 +29,7 @@ RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # ride_height points, z
 @pytest.mark.parametrize("axle", ["front", "rear"])
 def test_static_loads_give_the_design_position(reference_vehicle, axle):
     load = static_corner_load_n(reference_vehicle, axle)
-    assert load == pytest.approx(275.0 * G / 4.0)  # 50/50 car (docs/reference_car.md)
+    assert load == pytest.approx(275.0 * G / 4.0)  # 50/50 car (docs/fsae_reference.md)
     ride, roll = axle_ride_height_and_roll(reference_vehicle, axle, load, load)
     assert ride == pytest.approx(RIDE_HEIGHT_POINT_M[axle], abs=1e-9)
     assert abs(roll) < 1e-12

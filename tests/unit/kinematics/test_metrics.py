@@ -4,7 +4,7 @@ rates against finite differences, and roll behaviour.
 Reference values: the design hardpoints (front table) worked by hand below; a
 parallel, equal-length double wishbone whose upright only translates (no camber, toe,
 caster or KPI change; half-track change and roll-centre height in closed form); the
-steering ratio of about 0.18 near centre (docs/reference_car.md, Assumed data); docs/procedures.md:
+steering ratio of about 0.18 near centre (docs/fsae_reference.md, Assumed data); docs/procedures.md:
 K_w = K_s MR^2 and K_roll = 0.5 K_w t^2 (plus the anti-roll bar).
 """
 
@@ -238,6 +238,6 @@ def test_axle_metrics_keys_and_design_values(reference_vehicle):
     assert metrics["roll_stiffness_nm_per_deg"] == pytest.approx(
         metrics["spring_roll_stiffness_nm_per_deg"] + metrics["arb_roll_stiffness_nm_per_deg"]
     )
-    # Baseline set-up: zero static camber and toe (docs/reference_car.md).
+    # Baseline set-up: zero static camber and toe (docs/fsae_reference.md).
     assert abs(metrics["camber_deg"]) < 0.01 and abs(metrics["toe_deg"]) < 0.01
     assert "steering_ratio" not in axle_metrics(reference_vehicle, "rear")

@@ -22,7 +22,7 @@ def test_bodies_add_up_to_vehicle_mass_properties(reference_vehicle):
     assert total.mass_kg == pytest.approx(mass.total_mass_kg, rel=1e-12)
     np.testing.assert_allclose(total.centre_m, mass.centre_of_mass_m, atol=1e-12)
     np.testing.assert_allclose(total.inertia_kg_m2, mass.inertia_kg_m2, atol=1e-9)
-    # docs/reference_car.md: about 40 / 185 / 195 kg m^2 about the centre of mass for the whole car
+    # docs/fsae_reference.md: about 40 / 185 / 195 kg m^2 about the centre of mass for the whole car
     assert np.diag(total.inertia_kg_m2) == pytest.approx([40.0, 185.0, 195.0], rel=0.01)
     # the chassis is the sprung mass less the rockers
     sprung_mass, _, _ = reference_vehicle.sprung_mass_properties()

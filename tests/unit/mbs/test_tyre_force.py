@@ -41,7 +41,7 @@ def test_scalar_vertical_law_and_radius_match_the_tyre(tyre, pressure):
 
 
 def test_static_corner_load_gives_design_loaded_radius(tyre):
-    """docs/reference_car.md, Hardpoints: 232.45 mm loaded radius at the static corner load."""
+    """docs/fsae_reference.md, Hardpoints: 232.45 mm loaded radius at the static corner load."""
     wheel = WheelTyre(tyre, 70e3)
     rho = wheel.deflection(275.0 * G / 4.0)
     assert tyre.unloaded_radius - rho == pytest.approx(0.23245, abs=2e-5)

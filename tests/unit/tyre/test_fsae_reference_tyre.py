@@ -1,10 +1,10 @@
 """The shipped reference FSAE tyre meets the targets of the methods (issue 3).
 
-Targets: docs/reference_car.md, "Tyre file" (an R25B-class 18 in. slick on a
+Targets: docs/fsae_reference.md, "Tyre file" (an R25B-class 18 in. slick on a
 10 in. rim; a plausible synthetic fit, not measured data). Tolerances are stated per
 test; where the target is a range the range is the test. Loaded radius: the reference
 car's wheel centres stand at 232.45 mm at the static corner load 275 kg * 9.81 / 4
-(docs/reference_car.md, Hardpoints).
+(docs/fsae_reference.md, Hardpoints).
 """
 
 from __future__ import annotations

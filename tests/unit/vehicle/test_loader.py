@@ -13,9 +13,9 @@ from fsae_mbs import InputError, load_setup, load_vehicle
 from fsae_mbs.units import G
 
 
-def test_reference_car_mass_and_geometry(reference_vehicle):
+def test_fsae_reference_mass_and_geometry(reference_vehicle):
     v = reference_vehicle
-    # docs/reference_car.md: 275 kg, wheelbase 1550 mm, tracks 1150 / 1100 mm, CoM 50/50 front/rear.
+    # docs/fsae_reference.md: 275 kg, wheelbase 1550 mm, tracks 1150 / 1100 mm, CoM 50/50 front/rear.
     assert v.mass.total_mass_kg == 275.0
     assert v.wheelbase_m == pytest.approx(1.550, abs=1e-9)
     assert v.front.track_m == pytest.approx(1.150, abs=1e-9)
@@ -53,7 +53,7 @@ def test_sprung_and_unsprung_parts_add_up(reference_vehicle):
 
 def test_baseline_setup_in_si(reference_vehicle):
     s = reference_vehicle.setup
-    # docs/reference_car.md baseline: 70 kPa, 350 lb/in = 61294.4 N/m, lever 0.050 m, balance 62 %.
+    # docs/fsae_reference.md baseline: 70 kPa, 350 lb/in = 61294.4 N/m, lever 0.050 m, balance 62 %.
     assert s.front.tyre_pressure_pa == 70_000.0
     assert s.rear.spring_rate_n_per_m == pytest.approx(350 * 175.126835, rel=1e-6)
     assert s.front.arb_rocker_lever_m == 0.050
