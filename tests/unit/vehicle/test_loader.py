@@ -15,7 +15,7 @@ from fsae_mbs.units import G
 
 def test_fsae_reference_mass_and_geometry(reference_vehicle):
     v = reference_vehicle
-    # docs/fsae_reference.md: 275 kg, wheelbase 1550 mm, tracks 1150 / 1100 mm, CoM 50/50 front/rear.
+    # docs/fsae_reference.md: 275 kg, wheelbase 1550 mm, tracks 1150 / 1100 mm, CoM 50/50.
     assert v.mass.total_mass_kg == 275.0
     assert v.wheelbase_m == pytest.approx(1.550, abs=1e-9)
     assert v.front.track_m == pytest.approx(1.150, abs=1e-9)
