@@ -3,7 +3,7 @@ where the parameters put them, it interpolates in load, it follows the slip dire
 combined slip, and the numpy and CasADi paths agree.
 
 Parameters: the Perantoni & Limebeer (2014) tyre as the open fastest-lap project publishes
-it (docs/fsae_references.md, Formula One car)."""
+it (vehicles/f1_limebeer2014/vehicle.toml)."""
 
 from __future__ import annotations
 
