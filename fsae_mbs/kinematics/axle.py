@@ -263,6 +263,4 @@ def sprung_corner_mass_kg(vehicle, axle: str, gravity: float = G) -> float:
 
 def tyre_vertical_stiffness(vehicle, axle: str) -> float:
     """Vertical stiffness of the tyre at the axle's set-up pressure, N/m."""
-    from fsae_mbs.kinematics.elastic import tyre_model
-
-    return float(tyre_model(vehicle).vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa))
+    return float(vehicle.tyre.vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa))

@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.interpolate import CubicSpline
@@ -60,18 +59,7 @@ TABLE_POINTS = 201
 NEWTON_TOLERANCE_N = 1e-7
 MAX_ITERATIONS = 100
 
-_TYRES: dict[Path, object] = {}
 _MODELS: dict[tuple[int, str], tuple[weakref.ref, AxleElasticModel]] = {}
-
-
-def tyre_model(vehicle):
-    """The vehicle's PAC2002 tyre (read once per file)."""
-    from fsae_mbs.tyre import Pac2002Tyre
-
-    path = Path(vehicle.tyre_file)
-    if path not in _TYRES:
-        _TYRES[path] = Pac2002Tyre.from_tir(path)
-    return _TYRES[path]
 
 
 @dataclass(frozen=True)
@@ -167,7 +155,7 @@ class AxleElasticModel:
         self.bar_rate_nm_per_rad = suspension.arb.torsional_rate_nm_per_rad
         self.stops = suspension.end_stops
         self.pressure_pa = settings.tyre_pressure_pa
-        self.tyre = tyre_model(vehicle)
+        self.tyre = vehicle.tyre
         self.unsprung_weight_n = vehicle.mass.unsprung_mass_per_corner_kg * G
         self.static_load_n = static_corner_load_n(vehicle, axle, G)
         sprung_static = self.static_load_n - self.unsprung_weight_n

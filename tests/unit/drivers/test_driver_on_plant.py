@@ -1,4 +1,4 @@
-"""The mini-event driver playing events on the tests' bicycle plant (plant.py).
+"""The mini-event driver playing events on the tests' bicycle plant (tests/plant.py).
 
 Physics checked: the mini-events end exactly on their conditions, up-shifts happen at the
 shift speed with the clutch open for the shift time, the path follower holds a
@@ -7,11 +7,10 @@ v^2 / R and no steering oscillation, and leaves it (an abort) beyond that limit.
 """
 
 import math
-import sys
-from pathlib import Path as FilePath
 
 import numpy as np
 import pytest
+from plant import G, Plant, PlantParameters, simulate
 
 from fsae_mbs.drivers import (
     Constant,
@@ -33,9 +32,6 @@ from fsae_mbs.drivers import (
 )
 from fsae_mbs.events.definitions import BrakeTest, Skidpad
 from fsae_mbs.units import KPH
-
-sys.path.insert(0, str(FilePath(__file__).parent))
-from plant import G, Plant, PlantParameters, simulate  # noqa: E402
 
 RADIUS = Skidpad().radius_m  # skidpad driving line, methods.md: 15.25 / 2 + 3.0 / 2 = 9.125
 LIMIT_SPEED = math.sqrt(PlantParameters().friction * G * RADIUS)  # point-mass friction limit

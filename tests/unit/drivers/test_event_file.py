@@ -1,19 +1,16 @@
 """Events from TOML files: the brake test of methods.md written as a file plays exactly as
 the package's own definition (fsae_mbs.events.definitions.BrakeTest) on the test plant."""
 
-import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+from plant import Plant, simulate
 
 from fsae_mbs.drivers import MiniEventDriver
 from fsae_mbs.drivers.event_file import load_event
 from fsae_mbs.errors import InputError
 from fsae_mbs.events.definitions import BrakeTest
-
-sys.path.insert(0, str(Path(__file__).parent))
-from plant import Plant, simulate  # noqa: E402
 
 DATA = Path(__file__).parent / "data"
 VEHICLE = SimpleNamespace(powertrain=SimpleNamespace(launch_speed_rpm=6450.0))

@@ -10,22 +10,17 @@ passed: false with a reason and still write their summary.
 import dataclasses
 import json
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
+from plant import PlantParameters
+from plant_backend import PlantBackend
 from support import REFERENCE_CAR
 
 from fsae_mbs import load_vehicle
 from fsae_mbs.events.definitions import Skidpad, StepSteerSeries
 from fsae_mbs.events.runners import run_all, run_event
 from fsae_mbs.units import KPH, G
-
-sys.path.insert(0, str(Path(__file__).parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "drivers"))
-from plant import PlantParameters  # noqa: E402
-from plant_backend import PlantBackend  # noqa: E402
 
 PLANT_STEERING_RATIO = PlantParameters().steering_ratio  # 0.18
 

@@ -1,8 +1,6 @@
 """Limit-speed search and the events' post-processing, checked on known answers."""
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,8 +17,6 @@ from fsae_mbs.events.analysis import (
 from fsae_mbs.events.definitions import Skidpad
 from fsae_mbs.events.search import SearchRun, limit_speed_search
 from fsae_mbs.units import G
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "drivers"))
 
 
 def test_search_brackets_then_bisects_to_the_tolerance():

@@ -20,7 +20,6 @@ from fsae_mbs.kinematics import (
     static_corner_load_n,
     sweep_roll,
 )
-from fsae_mbs.kinematics.elastic import tyre_model
 from fsae_mbs.units import G
 
 RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # car.md, ride_height z
@@ -88,7 +87,7 @@ def test_small_roll_matches_series_roll_stiffness(reference_vehicle, axle):
     rolled = sweep_roll(vehicle, axle, np.array([-1e-4, 1e-4]))
     travel_per_roll = np.diff(rolled["right"]["travel_mm"])[0] * 1e-3 / 2e-4
     k_susp = roll_stiffness(vehicle, axle)["total"] + 2.0 * preload * dmr_dz * travel_per_roll**2
-    k_tyre = tyre_model(vehicle).vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa)
+    k_tyre = vehicle.tyre.vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa)
     k_series = 1.0 / (1.0 / k_susp + 1.0 / (0.5 * k_tyre * track**2))
     assert roll == pytest.approx(moment / k_series, rel=0.01)
 
@@ -131,7 +130,7 @@ def test_small_heave_matches_series_ride_rate(reference_vehicle, heave_rate):
     k = vehicle.setup.front.spring_rate_n_per_m
     wheel_rate = k * mr[1] ** 2 + preload * (mr[2] - mr[0]) / (2.0 * h)
     wheel_rate += 0.5 * heave_rate * mr[1] ** 2
-    k_tyre = tyre_model(vehicle).vertical_stiffness(vehicle.setup.front.tyre_pressure_pa)
+    k_tyre = vehicle.tyre.vertical_stiffness(vehicle.setup.front.tyre_pressure_pa)
     expected = delta / wheel_rate + delta / k_tyre
     assert RIDE_HEIGHT_POINT_M[axle] - ride == pytest.approx(expected, rel=0.01)
 

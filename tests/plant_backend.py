@@ -1,19 +1,15 @@
-"""A backend that runs events on the tests' bicycle plant (tests/unit/drivers/plant.py).
+"""A backend that runs events on the tests' bicycle plant (tests/plant.py).
 
 It plays the role of fsae_mbs.events.backend.FullModelBackend: start at the event's speed
 and gear, drive until the driver finishes, return the plant's channels under the model's
 channel names (normal forces fz_<corner>_n, wheel spin spin_<corner>_rad_per_s).
 """
 
-import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "drivers"))
+from plant import Plant, simulate
 
-from plant import Plant, simulate  # noqa: E402
-
-from fsae_mbs.events.backend import RunOutput  # noqa: E402
+from fsae_mbs.events.backend import RunOutput
 
 
 class PlantBackend:
