@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from types import MappingProxyType
 
+from fsae_mbs._frozen import FrozenMap
 from fsae_mbs.drivers.aborts import Abort
 from fsae_mbs.drivers.conditions import EndCondition
 from fsae_mbs.drivers.controls import CHANNELS, Constant, Control, Machine, Ramp, Step
@@ -84,7 +84,7 @@ class Road:
 
     kind: str = "flat"
     friction_scale: float = 1.0
-    parameters: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    parameters: Mapping[str, float] = field(default_factory=FrozenMap)
 
     def __post_init__(self):
         if self.kind not in ROAD_KINDS:
@@ -93,10 +93,10 @@ class Road:
             )
         if not 0.0 < self.friction_scale <= 2.0:
             raise InputError("friction_scale must be in (0, 2]", key="road.friction_scale")
-        object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
+        object.__setattr__(self, "parameters", FrozenMap(self.parameters))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True)
 class Event:
     """A whole manoeuvre: mini-events in order, start conditions, aborts, driving line.
 

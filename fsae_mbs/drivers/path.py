@@ -6,6 +6,7 @@ origin is the start point. Curvature is positive for a left turn. SI units.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -95,6 +96,28 @@ class Path:
         if curvature_per_m is None:
             curvature_per_m = _estimated_curvature(self.s_m, self.heading_rad)
         self.curvature_per_m = np.asarray(curvature_per_m, dtype=float)
+
+    def __eq__(self, other) -> bool:
+        """Equal paths: the same name and the same points, arc lengths and curvatures."""
+        if not isinstance(other, Path):
+            return NotImplemented
+        return self.name == other.name and all(
+            np.array_equal(getattr(self, key), getattr(other, key))
+            for key in ("x_m", "y_m", "s_m", "curvature_per_m")
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        """Name, size and a digest of the points: the same text for equal paths (so that
+        :func:`fsae_mbs.result.data_hash` of an event holding one is reproducible)."""
+        digest = hashlib.sha256()
+        for key in ("x_m", "y_m", "s_m", "curvature_per_m"):
+            digest.update(np.ascontiguousarray(getattr(self, key), dtype=float).tobytes())
+        return (
+            f"Path({self.name!r}, {self.s_m.size} points, {self.length_m:.6g} m, "
+            f"sha256 {digest.hexdigest()[:16]})"
+        )
 
     @property
     def length_m(self) -> float:

@@ -13,7 +13,6 @@ from __future__ import annotations
 import math
 import tomllib
 from pathlib import Path
-from types import MappingProxyType
 
 import numpy as np
 
@@ -301,7 +300,7 @@ def _read_axle(table: _Table, axle: str, hardpoints: dict[str, Hardpoint]) -> Ax
     )
     return AxleSuspension(
         axle=axle,
-        hardpoints=MappingProxyType(hardpoints),
+        hardpoints=hardpoints,
         steered=table.boolean("steered"),
         arb=arb,
         end_stops=stops,

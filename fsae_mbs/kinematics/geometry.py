@@ -18,10 +18,10 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from types import MappingProxyType
 
 import numpy as np
 
+from fsae_mbs._frozen import FrozenMap
 from fsae_mbs.errors import AssemblyError, InputError
 from fsae_mbs.kinematics.metrics import wheel_angles
 from fsae_mbs.kinematics.solver import (
@@ -162,9 +162,9 @@ def design_geometry(vehicle, axle: str, side: str) -> CornerGeometry:
     return CornerGeometry(
         axle=axle,
         side=side,
-        points=MappingProxyType(points),
+        points=FrozenMap(points),
         spin_axis=spin,
-        link_lengths=MappingProxyType(lengths),
+        link_lengths=FrozenMap(lengths),
         loaded_radius_m=radius,
         camber_shim_m=shim,
         tierod_length_change_m=dl,

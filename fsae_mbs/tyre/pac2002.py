@@ -159,6 +159,10 @@ class Pac2002Tyre:
         self.mirrored = mirrored
         self._operating_points: dict[float | None, OperatingPoint] = {}
 
+    def __getstate__(self) -> dict:
+        """Pickled without the per-pressure fast paths (closures, rebuilt on first use)."""
+        return {**self.__dict__, "_operating_points": {}}
+
     # -- construction --------------------------------------------------------------
     @classmethod
     def from_tir(cls, path: str | Path) -> Pac2002Tyre:

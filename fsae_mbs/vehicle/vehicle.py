@@ -12,10 +12,10 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from types import MappingProxyType
 
 import numpy as np
 
+from fsae_mbs._frozen import FrozenMap, ValueEquality
 from fsae_mbs.errors import InputError
 from fsae_mbs.units import G
 from fsae_mbs.vehicle.setup import DamperClicks, Setup
@@ -59,8 +59,8 @@ def _frozen_array(values) -> np.ndarray:
     return array
 
 
-@dataclass(frozen=True)
-class Hardpoint:
+@dataclass(frozen=True, eq=False)
+class Hardpoint(ValueEquality):
     """A named point of a suspension table.
 
     Attributes
@@ -83,7 +83,8 @@ class Hardpoint:
 
 @dataclass(frozen=True)
 class FourSlopeDamper:
-    """Four-slope damper curve (methods.md section 4), rebound (extension) positive.
+    """Four-slope damper curve, rebound (extension) positive: force linear in speed with a
+    low-speed slope up to each knee speed and a high-speed slope beyond, continuous there.
 
     Attributes
     ----------
@@ -200,6 +201,9 @@ class AxleSuspension:
     end_stops: EndStops
     heave_spring_rate_n_per_m: float
 
+    def __post_init__(self):
+        object.__setattr__(self, "hardpoints", FrozenMap(self.hardpoints))
+
     def points(self, side: str) -> dict[str, np.ndarray]:
         """All hardpoints of the corner on ``side``, m (a fresh, writable dict)."""
         return {name: point.at(side) for name, point in self.hardpoints.items()}
@@ -215,8 +219,8 @@ class AxleSuspension:
         return float(self.hardpoints["wheel_center"].position[0])
 
 
-@dataclass(frozen=True)
-class MassProperties:
+@dataclass(frozen=True, eq=False)
+class MassProperties(ValueEquality):
     """Mass of the whole car with driver.
 
     Attributes
@@ -280,8 +284,8 @@ class Brakes:
         return 0.5 * share * self.max_total_torque_nm
 
 
-@dataclass(frozen=True)
-class Powertrain:
+@dataclass(frozen=True, eq=False)
+class Powertrain(ValueEquality):
     """Engine, clutch, gearbox and rear differential.
 
     Attributes
@@ -398,7 +402,10 @@ class Vehicle:
     description: str = ""
     road_friction: float = FSAE_ROAD_FRICTION
     tyre: object = field(default=None, compare=False, repr=False)
-    extra: Mapping[str, object] = field(default_factory=lambda: MappingProxyType({}))
+    extra: Mapping[str, object] = field(default_factory=FrozenMap)
+
+    def __post_init__(self):
+        object.__setattr__(self, "extra", FrozenMap(self.extra))
 
     def with_setup(self, setup: Setup) -> Vehicle:
         """A copy of the car with ``setup`` in force."""
