@@ -14,9 +14,10 @@ from pathlib import Path as FilePath
 from fsae_mbs.drivers.aborts import LeftPathAbort, SignalAbort, SpinAbort, WheelLiftAbort
 from fsae_mbs.drivers.conditions import TESTS, EndCondition
 from fsae_mbs.drivers.controls import Constant, Machine, Ramp, Step
-from fsae_mbs.drivers.mini_event import Event, MiniEvent, Road
+from fsae_mbs.drivers.mini_event import ROAD_KINDS, Event, MiniEvent, Road
 from fsae_mbs.drivers.path import Path, Segment
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.schema import Table
 from fsae_mbs.units import KPH
 
 #: File channel key -> (MiniEvent field, factor from file unit to SI).
@@ -33,12 +34,14 @@ CONTROL_FIELDS = {
     "ramp": (Ramp, {"rate_per_s": True, "start_s": False, "value": True, "relative": False}),
     "machine": (Machine, {"target_speed_kph": False}),
 }
+REQUIRED_CONTROL_FIELDS = ("target", "rate_per_s")  #: of step and ramp
 ABORTS = {
     "spin": (SpinAbort, ("max_side_slip_deg", "min_speed_m_per_s", "hold_s")),
     "left_path": (LeftPathAbort, ("max_offset_m", "hold_s")),
     "wheel_lift": (WheelLiftAbort, ("min_normal_force_n", "hold_s")),
     "signal": (SignalAbort, ("signal", "test", "value", "why", "hold_s")),
 }
+TEXT_ABORT_FIELDS = ("signal", "test", "why")
 
 
 def load_event(path: str | FilePath, vehicle=None) -> Event:
@@ -60,33 +63,25 @@ def load_event(path: str | FilePath, vehicle=None) -> Event:
     vehicle : Vehicle, optional
         Resolves values written as ``"vehicle.<attribute>..."``.
     """
-    from fsae_mbs.io.vehicle_toml import read_toml
-
     file = FilePath(path)
-    reader = _Reader(file, vehicle)
-    data = read_toml(file)
-    reader.known(data, "", {"schema_version", "name", "description", "initial_speed_kph",
-                            "initial_gear", "road", "path", "aborts", "mini_events"})  # fmt: skip
-    if data.get("schema_version", 1) != 1:
-        raise InputError("only schema_version = 1 is understood", file=file, key="schema_version")
-    minis = data.get("mini_events")
-    if not isinstance(minis, list) or not minis:
-        raise InputError("needs one or more [[mini_events]]", file=file, key="mini_events")
-    aborts = data.get("aborts", [])
-    if not isinstance(aborts, list):
-        raise InputError("must be a list of [[aborts]] tables", file=file, key="aborts")
+    data = Table.read(file, reference=_VehicleReference(vehicle))
+    data.known("schema_version", "name", "description", "initial_speed_kph", "initial_gear",
+               "road", "path", "aborts", "mini_events")  # fmt: skip
+    if data.integer("schema_version", default=1) != 1:
+        data.fail("schema_version", "only schema_version = 1 is understood")
+    minis = data.tables("mini_events", default=[])
+    if not minis:
+        data.fail("mini_events", "needs one or more [[mini_events]]")
     try:
         return Event(
-            name=reader.text(data, "name", ""),
-            description=str(data.get("description", "")),
-            mini_events=tuple(
-                reader.mini_event(m, f"mini_events[{i}]") for i, m in enumerate(minis)
-            ),
-            aborts=tuple(reader.abort(a, f"aborts[{i}]") for i, a in enumerate(aborts)),
-            path=reader.path(data["path"], file.parent) if "path" in data else None,
-            initial_speed_m_per_s=reader.number(data, "initial_speed_kph", "", 0.0) * KPH,
-            initial_gear=int(reader.number(data, "initial_gear", "", 1)),
-            road=reader.road(data.get("road", {})),
+            name=data.string("name"),
+            description=data.string("description", default=""),
+            mini_events=tuple(_mini_event(table) for table in minis),
+            aborts=tuple(_abort(table) for table in data.tables("aborts", default=[])),
+            path=_path(data.table("path"), file.parent) if "path" in data else None,
+            initial_speed_m_per_s=data.number("initial_speed_kph", default=0.0) * KPH,
+            initial_gear=data.integer("initial_gear", default=1),
+            road=_road(data.table("road", optional=True)),
         )
     except InputError as error:
         if error.file is not None:
@@ -94,145 +89,104 @@ def load_event(path: str | FilePath, vehicle=None) -> Event:
         raise InputError(error.problem, file=file, key=error.key) from None
 
 
-class _Reader:
-    def __init__(self, file: FilePath, vehicle):
-        self.file, self.vehicle = file, vehicle
+class _VehicleReference:
+    """Resolves ``"vehicle.<attribute>..."`` written where a number is expected."""
 
-    def fail(self, key: str, problem: str):
-        raise InputError(problem, file=self.file, key=key)
+    def __init__(self, vehicle):
+        self.vehicle = vehicle
 
-    def known(self, table, where: str, keys: set[str]) -> None:
-        if not isinstance(table, dict):
-            self.fail(where, "must be a table")
-        for key in table:
-            if key not in keys:
-                self.fail(
-                    _join(where, key), f"unknown key (expected one of: {', '.join(sorted(keys))})"
-                )
-
-    def number(self, table: dict, key: str, where: str, default=None) -> float:
-        if key not in table:
-            if default is None:
-                self.fail(_join(where, key), "missing key")
-            return float(default)
-        value = table[key]
-        if isinstance(value, str) and value.startswith("vehicle."):
-            value = self._vehicle_value(value, _join(where, key))
-        if (
-            isinstance(value, bool)
-            or not isinstance(value, int | float)
-            or not math.isfinite(value)
-        ):
-            self.fail(_join(where, key), f"{value!r} is not a finite number")
-        return float(value)
-
-    def text(self, table: dict, key: str, where: str) -> str:
-        value = table.get(key)
-        if not isinstance(value, str):
-            self.fail(_join(where, key), "missing or not a string")
-        return value
-
-    def _vehicle_value(self, reference: str, key: str) -> float:
+    def __call__(self, text: str):
+        if not text.startswith("vehicle."):
+            return text  # not a reference: refused as "not a number"
         if self.vehicle is None:
-            self.fail(key, f"'{reference}' refers to a vehicle: load the event with one")
+            raise ValueError(f"'{text}' refers to a vehicle: load the event with one")
         value = self.vehicle
-        for name in reference.split(".")[1:]:
+        for name in text.split(".")[1:]:
             if not hasattr(value, name):
-                self.fail(key, f"the vehicle has no '{name}' (in '{reference}')")
+                raise ValueError(f"the vehicle has no '{name}' (in '{text}')")
             value = getattr(value, name)
         return value
 
-    def control(self, table, where: str, factor: float):
-        if not isinstance(table, dict) or table.get("kind") not in CONTROL_FIELDS:
-            self.fail(_join(where, "kind"), f"must be one of {', '.join(CONTROL_FIELDS)}")
-        cls, fields = CONTROL_FIELDS[table["kind"]]
-        self.known(table, where, {"kind", *fields})
-        values = {}
-        for name, scaled in fields.items():
-            if name not in table:
-                continue
-            if name == "relative":
-                if not isinstance(table[name], bool):
-                    self.fail(_join(where, name), "must be true or false")
-                values[name] = table[name]
-            elif name == "target_speed_kph":
-                values["target_speed_m_per_s"] = self.number(table, name, where) * KPH
-            else:
-                values[name] = self.number(table, name, where) * (factor if scaled else 1.0)
-        needed = {"step": "target", "ramp": "rate_per_s"}.get(table["kind"])
-        if needed and needed not in values:
-            self.fail(_join(where, needed), "missing key")
-        return cls(**values)
 
-    def condition(self, table, where: str) -> EndCondition:
-        self.known(table, where, {"signal", "test", "value", "tolerance", "hold_s", "group"})
-        test = self.text(table, "test", where)
-        if test not in TESTS:
-            self.fail(_join(where, "test"), f"'{test}' is not one of {', '.join(TESTS)}")
-        return EndCondition(
-            self.text(table, "signal", where), test,
-            self.number(table, "value", where, 0.0), self.number(table, "tolerance", where, 0.0),
-            self.number(table, "hold_s", where, 0.0), str(table.get("group", "")),
-        )  # fmt: skip
-
-    def mini_event(self, table, where: str) -> MiniEvent:
-        self.known(table, where, {"name", "end", "max_duration_s", *CHANNEL_KEYS})
-        ends = table.get("end")
-        if not isinstance(ends, list) or not ends:
-            self.fail(_join(where, "end"), "needs a list of one or more end conditions")
-        controls = {
-            field: self.control(table[key], _join(where, key), factor)
-            for key, (field, factor) in CHANNEL_KEYS.items()
-            if key in table
-        }
-        return MiniEvent(
-            name=self.text(table, "name", where),
-            end=tuple(self.condition(c, f"{where}.end[{i}]") for i, c in enumerate(ends)),
-            max_duration_s=self.number(table, "max_duration_s", where, 120.0),
-            **controls,
-        )
-
-    def abort(self, table, where: str):
-        if not isinstance(table, dict) or table.get("kind") not in ABORTS:
-            self.fail(_join(where, "kind"), f"must be one of {', '.join(ABORTS)}")
-        cls, fields = ABORTS[table["kind"]]
-        self.known(table, where, {"kind", *fields})
-        values = {}
-        for name in fields:
+def _control(table: Table, factor: float):
+    """A channel control; ``factor`` converts the channel's file unit to SI."""
+    cls, fields = CONTROL_FIELDS[table.string("kind", choices=CONTROL_FIELDS)]
+    table.known("kind", *fields)
+    values = {}
+    for name, scaled in fields.items():
+        if name == "relative":
             if name in table:
-                is_text = name in ("signal", "test", "why")
-                values[name] = (
-                    self.text(table, name, where) if is_text else self.number(table, name, where)
-                )
-        try:
-            return cls(**values)
-        except TypeError as error:
-            self.fail(where, f"incomplete abort: {error}")
-
-    def road(self, table) -> Road:
-        self.known(table, "road", {"kind", "friction_scale"})
-        return Road(
-            str(table.get("kind", "flat")), self.number(table, "friction_scale", "road", 1.0)
-        )
-
-    def path(self, table, folder: FilePath) -> Path:
-        self.known(table, "path", {"segments", "file"})
-        if "file" in table:
-            return Path.from_csv(folder / self.text(table, "file", "path"))
-        segments = table.get("segments")
-        if not isinstance(segments, list) or not segments:
-            self.fail("path.segments", "needs a list of segments (or a file)")
-        return Path.from_segments(
-            [self._segment(s, f"path.segments[{i}]") for i, s in enumerate(segments)]
-        )
-
-    def _segment(self, table, where: str) -> Segment:
-        self.known(table, where, {"straight_m", "arc_radius_m", "arc_angle_deg"})
-        if "straight_m" in table:
-            return Segment.straight(self.number(table, "straight_m", where))
-        radius = self.number(table, "arc_radius_m", where)
-        return Segment.arc(radius, math.radians(self.number(table, "arc_angle_deg", where)))
+                values[name] = table.boolean(name)
+        elif name == "target_speed_kph":
+            if name in table:
+                values["target_speed_m_per_s"] = table.number(name) * KPH
+        elif name in table or name in REQUIRED_CONTROL_FIELDS:
+            values[name] = table.number(name) * (factor if scaled else 1.0)
+    return cls(**values)
 
 
-def _join(where: str, key: str) -> str:
-    return f"{where}.{key}" if where else key
+def _condition(table: Table) -> EndCondition:
+    table.known("signal", "test", "value", "tolerance", "hold_s", "group")
+    return EndCondition(
+        table.string("signal"), table.string("test", choices=TESTS),
+        table.number("value", default=0.0), table.number("tolerance", default=0.0),
+        table.number("hold_s", default=0.0), table.string("group", default=""),
+    )  # fmt: skip
+
+
+def _mini_event(table: Table) -> MiniEvent:
+    table.known("name", "end", "max_duration_s", *CHANNEL_KEYS)
+    ends = table.tables("end", default=[])
+    if not ends:
+        table.fail("end", "needs a list of one or more end conditions")
+    controls = {
+        field: _control(table.table(key), factor)
+        for key, (field, factor) in CHANNEL_KEYS.items()
+        if key in table
+    }
+    return MiniEvent(
+        name=table.string("name"),
+        end=tuple(_condition(end) for end in ends),
+        max_duration_s=table.number("max_duration_s", default=120.0),
+        **controls,
+    )
+
+
+def _abort(table: Table):
+    cls, fields = ABORTS[table.string("kind", choices=ABORTS)]
+    table.known("kind", *fields)
+    values = {
+        name: table.string(name) if name in TEXT_ABORT_FIELDS else table.number(name)
+        for name in fields
+        if name in table
+    }
+    try:
+        return cls(**values)
+    except TypeError as error:
+        table.fail("", f"incomplete abort: {error}")
+
+
+def _road(table: Table) -> Road:
+    table.known("kind", "friction_scale")
+    return Road(
+        table.string("kind", default="flat", choices=ROAD_KINDS),
+        table.number("friction_scale", default=1.0),
+    )
+
+
+def _path(table: Table, folder: FilePath) -> Path:
+    table.known("segments", "file")
+    if "file" in table:
+        return Path.from_csv(table.file_path("file", folder))
+    segments = table.tables("segments", default=[])
+    if not segments:
+        table.fail("segments", "needs a list of segments (or a file)")
+    return Path.from_segments([_segment(segment) for segment in segments])
+
+
+def _segment(table: Table) -> Segment:
+    table.known("straight_m", "arc_radius_m", "arc_angle_deg")
+    if "straight_m" in table:
+        return Segment.straight(table.number("straight_m"))
+    radius = table.number("arc_radius_m")
+    return Segment.arc(radius, math.radians(table.number("arc_angle_deg")))

@@ -11,12 +11,12 @@ vehicle is ever returned.
 from __future__ import annotations
 
 import math
-import tomllib
 from pathlib import Path
 
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.io.tables import parse_float, read_csv_rows, read_numeric_columns
 from fsae_mbs.units import MM
 from fsae_mbs.vehicle.setup import Setup
@@ -44,17 +44,6 @@ VEHICLE_FILE = "vehicle.toml"
 BASELINE_SETUP = Path("setups") / "baseline.toml"
 
 
-def read_toml(path: str | Path) -> dict:
-    """Parse a TOML file, or raise InputError naming the file and the syntax error."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError("file not found", file=path)
-    try:
-        return tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as error:
-        raise InputError(f"not valid TOML: {error}", file=path) from None
-
-
 def load_setup(path: str | Path) -> Setup:
     """Read and validate a set-up file (see ``vehicles/*/setups/baseline.toml``)."""
     return Setup.from_dict(read_toml(path), source=Path(path))
@@ -78,13 +67,13 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
     path = Path(path)
     folder = path.parent if path.is_file() else path
     file = folder / VEHICLE_FILE
-    data = _Table(read_toml(file), file)
+    data = Table.read(file)
     data.known(
         "schema_version", "name", "description", "mass", "hardpoints", "front", "rear",
         "dampers", "steering", "brakes", "powertrain", "aero", "tyre", "road",
     )  # fmt: skip
     if data.integer("schema_version") != 1:
-        raise InputError("only schema_version = 1 is understood", file=file, key="schema_version")
+        data.fail("schema_version", "only schema_version = 1 is understood")
     rotation, hardpoints = _read_hardpoint_tables(data.table("hardpoints"), folder)
     if not isinstance(setup, Setup):
         setup = load_setup(folder / BASELINE_SETUP if setup is None else setup)
@@ -112,99 +101,8 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
     return vehicle
 
 
-class _Table:
-    """A TOML table with typed, validated access; errors name the file and dotted key."""
-
-    def __init__(self, data: dict, file: Path, prefix: str = ""):
-        self.data, self.file, self.prefix = data, file, prefix
-
-    def _fail(self, key: str, problem: str):
-        raise InputError(problem, file=self.file, key=self.prefix + key)
-
-    def _get(self, key: str):
-        if key not in self.data:
-            self._fail(key, "missing key")
-        return self.data[key]
-
-    def known(self, *keys: str) -> None:
-        """Refuse keys not in ``keys`` (catches typos and wrong units in key names)."""
-        for key in self.data:
-            if key not in keys:
-                self._fail(key, f"unknown key (expected one of: {', '.join(keys)})")
-
-    def table(self, key: str) -> _Table:
-        value = self._get(key)
-        if not isinstance(value, dict):
-            self._fail(key, "must be a table")
-        return _Table(value, self.file, f"{self.prefix}{key}.")
-
-    def number(self, key: str, low: float = -math.inf, high: float = math.inf) -> float:
-        value = self._get(key)
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            self._fail(key, f"{value!r} is not a number")
-        if not math.isfinite(value):
-            self._fail(key, f"{value} is not finite")
-        if not low <= value <= high:
-            self._fail(key, f"{value} is outside [{low}, {high}]")
-        return float(value)
-
-    def positive(self, key: str) -> float:
-        value = self.number(key)
-        if value <= 0.0:
-            self._fail(key, f"{value} must be positive")
-        return value
-
-    def non_negative(self, key: str) -> float:
-        value = self.number(key)
-        if value < 0.0:
-            self._fail(key, f"{value} must not be negative")
-        return value
-
-    def fraction(self, key: str) -> float:
-        return self.number(key, 0.0, 1.0)
-
-    def integer(self, key: str) -> int:
-        value = self._get(key)
-        if isinstance(value, bool) or not isinstance(value, int):
-            self._fail(key, f"{value!r} is not an integer")
-        return value
-
-    def string(self, key: str, default: str | None = None, choices: tuple = ()) -> str:
-        if default is not None and key not in self.data:
-            return default
-        value = self._get(key)
-        if not isinstance(value, str):
-            self._fail(key, f"{value!r} is not a string")
-        if choices and value not in choices:
-            self._fail(key, f"'{value}' is not one of {', '.join(choices)}")
-        return value
-
-    def boolean(self, key: str) -> bool:
-        value = self._get(key)
-        if not isinstance(value, bool):
-            self._fail(key, f"{value!r} is not true or false")
-        return value
-
-    def numbers(self, key: str, length: int | None = None, positive: bool = False) -> list[float]:
-        values = self._get(key)
-        if not isinstance(values, list) or (length is not None and len(values) != length):
-            self._fail(key, f"must be a list of {length or 'some'} numbers")
-        for value in values:
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                self._fail(key, f"{value!r} is not a number")
-            if not math.isfinite(value) or (positive and value <= 0.0):
-                self._fail(key, f"{value} must be {'positive' if positive else 'finite'}")
-        return [float(value) for value in values]
-
-    def file_path(self, key: str, folder: Path) -> Path:
-        path = folder / self.string(key)
-        if not path.is_file():
-            self._fail(key, f"file not found: {path}")
-        return path
-
-
 def _read_hardpoint_tables(
-    table: _Table, folder: Path
+    table: Table, folder: Path
 ) -> tuple[np.ndarray, dict[str, dict[str, Hardpoint]]]:
     """The declared file frame (its rotation to the vehicle frame) and both axles' points."""
     table.known("frame", "front", "rear")
@@ -253,7 +151,7 @@ def read_hardpoint_csv(path: Path, rotation: np.ndarray) -> dict[str, Hardpoint]
     return points
 
 
-def _read_mass(table: _Table, rotation: np.ndarray) -> MassProperties:
+def _read_mass(table: Table, rotation: np.ndarray) -> MassProperties:
     """Mass properties given in the hardpoint tables' frame (``rotation`` to the vehicle
     frame), mm and kg mm^2; products of inertia listed as integrals, as Adams does."""
     table.known(
@@ -269,18 +167,18 @@ def _read_mass(table: _Table, rotation: np.ndarray) -> MassProperties:
     if table.string("inertia_reference", choices=("origin", "centre_of_mass")) == "origin":
         inertia = inertia - mass * (centre @ centre * np.eye(3) - np.outer(centre, centre))
     if np.any(np.linalg.eigvalsh(inertia) <= 0.0):
-        table._fail("inertia_kg_mm2", "not positive definite about the centre of mass")
+        table.fail("inertia_kg_mm2", "not positive definite about the centre of mass")
     centre.setflags(write=False)
     inertia.setflags(write=False)
     unsprung = table.positive("unsprung_mass_per_corner_kg")
     if 4.0 * unsprung >= mass:
-        table._fail("unsprung_mass_per_corner_kg", "four corners weigh more than the car")
+        table.fail("unsprung_mass_per_corner_kg", "four corners weigh more than the car")
     return MassProperties(
         mass, centre, inertia, unsprung, table.positive("wheel_spin_inertia_kg_m2")
     )
 
 
-def _read_axle(table: _Table, axle: str, hardpoints: dict[str, Hardpoint]) -> AxleSuspension:
+def _read_axle(table: Table, axle: str, hardpoints: dict[str, Hardpoint]) -> AxleSuspension:
     table.known(
         "steered", "arb_diameter_mm", "arb_length_mm", "arb_shear_modulus_gpa",
         "arb_rocker_lever_baseline_m", "bump_stop_clearance_mm", "bump_stop_rate_n_per_m",
@@ -308,7 +206,7 @@ def _read_axle(table: _Table, axle: str, hardpoints: dict[str, Hardpoint]) -> Ax
     )
 
 
-def _read_dampers(table: _Table) -> DamperCurves:
+def _read_dampers(table: Table) -> DamperCurves:
     slopes = ("bump_low_n_s_per_m", "bump_high_n_s_per_m")
     slopes += ("rebound_low_n_s_per_m", "rebound_high_n_s_per_m")
     table.known("knee_speed_bump_m_per_s", "knee_speed_rebound_m_per_s", *slopes)
@@ -319,7 +217,7 @@ def _read_dampers(table: _Table) -> DamperCurves:
     )
 
 
-def _read_steering(table: _Table) -> Steering:
+def _read_steering(table: Table) -> Steering:
     table.known(
         "rack_travel_per_steering_wheel_mm_per_rad", "rack_travel_limit_mm",
         "steering_wheel_limit_deg",
@@ -331,12 +229,12 @@ def _read_steering(table: _Table) -> Steering:
     )
 
 
-def _read_brakes(table: _Table) -> Brakes:
+def _read_brakes(table: Table) -> Brakes:
     table.known("max_total_torque_nm", "time_constant_s")
     return Brakes(table.positive("max_total_torque_nm"), table.non_negative("time_constant_s"))
 
 
-def _read_powertrain(table: _Table, folder: Path) -> Powertrain:
+def _read_powertrain(table: Table, folder: Path) -> Powertrain:
     table.known(
         "torque_curve", "idle_speed_rpm", "limiter_speed_rpm", "launch_speed_rpm",
         "upshift_speed_rpm", "shift_time_s", "engine_inertia_kg_m2", "engine_drag_torque_nm",
@@ -353,7 +251,7 @@ def _read_powertrain(table: _Table, folder: Path) -> Powertrain:
         raise InputError("negative full-load torque", file=curve_file)
     idle, limiter = table.positive("idle_speed_rpm"), table.positive("limiter_speed_rpm")
     if not idle < limiter:
-        table._fail("limiter_speed_rpm", "must be above idle_speed_rpm")
+        table.fail("limiter_speed_rpm", "must be above idle_speed_rpm")
     return Powertrain(
         torque_curve_rpm=speeds,
         torque_curve_nm=np.array(curve["torque_nm"]),
@@ -375,7 +273,7 @@ def _read_powertrain(table: _Table, folder: Path) -> Powertrain:
     )
 
 
-def _read_aero(table: _Table) -> Aero:
+def _read_aero(table: Table) -> Aero:
     table.known(
         "downforce_area_m2", "drag_area_m2", "centre_of_pressure_front",
         "air_density_kg_per_m3", "centre_of_pressure_height_mm",
@@ -389,16 +287,14 @@ def _read_aero(table: _Table) -> Aero:
     )
 
 
-def _read_road(data: _Table) -> float:
+def _read_road(data: Table) -> float:
     """``[road] friction_scale`` (optional table): the road every layer drives on."""
-    if "road" not in data.data:
-        return FSAE_ROAD_FRICTION
-    table = data.table("road")
+    table = data.table("road", optional=True)
     table.known("friction_scale")
-    return table.number("friction_scale", low=1e-3, high=2.0)
+    return table.number("friction_scale", low=1e-3, high=2.0, default=FSAE_ROAD_FRICTION)
 
 
-def _read_tyre_file(table: _Table, folder: Path) -> Path:
+def _read_tyre_file(table: Table, folder: Path) -> Path:
     table.known("file")
     return table.file_path("file", folder).resolve()
 
@@ -409,3 +305,7 @@ def _check_mass_against_geometry(vehicle: Vehicle, file: Path) -> None:
         raise InputError(
             "centre of mass is not between the axles", file=file, key="mass.centre_of_mass_mm"
         )
+
+
+#: Former names, kept for readers not yet moved to :mod:`fsae_mbs.io.schema`.
+_Table = Table

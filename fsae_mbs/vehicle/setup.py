@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.schema import Table
 from fsae_mbs.units import KPA
 
 CLICK_RANGE = (0, 5)  #: clicker positions of each damper adjuster
@@ -116,11 +117,11 @@ class Setup:
             Naming the source, the key and the problem, for a missing or unknown key,
             a non-numeric value or one outside its range.
         """
-        known = {"schema_version", "name", "brake_balance_front", "front", "rear"}
-        _refuse_unknown(data, known, source, prefix="")
-        axles = {axle: _axle_from_dict(data, axle, source) for axle in ("front", "rear")}
-        balance = _number(data, "brake_balance_front", source, *BRAKE_BALANCE_RANGE)
-        return cls(axles["front"], axles["rear"], balance, str(data.get("name", "setup")))
+        table = Table(data, source)
+        table.known("schema_version", "name", "brake_balance_front", "front", "rear")
+        axles = {axle: _axle_from_table(table.table(axle)) for axle in ("front", "rear")}
+        balance = table.number("brake_balance_front", *BRAKE_BALANCE_RANGE)
+        return cls(axles["front"], axles["rear"], balance, table.string("name", default="setup"))
 
     def to_dict(self) -> dict:
         """The file form of the set-up (inverse of :meth:`from_dict`)."""
@@ -169,42 +170,10 @@ class Setup:
         return dataclasses.replace(self, **changes)
 
 
-def _axle_from_dict(data: dict, axle: str, source) -> AxleSetup:
-    table = data.get(axle)
-    if not isinstance(table, dict):
-        raise InputError(f"missing table [{axle}]", file=source, key=axle)
-    _refuse_unknown(table, {*AXLE_KEYS, "damper_clicks"}, source, prefix=f"{axle}.")
+def _axle_from_table(table: Table) -> AxleSetup:
+    table.known(*AXLE_KEYS, "damper_clicks")
     values = {
-        field: factor * _number(table, key, source, low, high, prefix=f"{axle}.")
+        field: factor * table.number(key, low, high)
         for key, (field, factor, low, high) in AXLE_KEYS.items()
     }
-    if "damper_clicks" not in table:
-        raise InputError("missing key", file=source, key=f"{axle}.damper_clicks")
-    try:
-        clicks = DamperClicks.parse(table["damper_clicks"])
-    except ValueError as error:
-        raise InputError(str(error), file=source, key=f"{axle}.damper_clicks") from None
-    return AxleSetup(damper_clicks=clicks, **values)
-
-
-def _refuse_unknown(table: dict, known: set[str], source, prefix: str) -> None:
-    unknown = sorted(set(table) - known)
-    if unknown:
-        raise InputError(
-            f"unknown set-up parameter (known: {', '.join(sorted(known))})",
-            file=source,
-            key=prefix + unknown[0],
-        )
-
-
-def _number(table: dict, key: str, source, low: float, high: float, prefix: str = "") -> float:
-    if key not in table:
-        raise InputError("missing key", file=source, key=prefix + key)
-    value = table[key]
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise InputError(f"{value!r} is not a finite number", file=source, key=prefix + key)
-    if not low <= value <= high:
-        raise InputError(
-            f"{value} is outside the allowed range [{low}, {high}]", file=source, key=prefix + key
-        )
-    return float(value)
+    return AxleSetup(damper_clicks=table.parsed("damper_clicks", DamperClicks.parse), **values)
