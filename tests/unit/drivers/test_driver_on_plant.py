@@ -33,12 +33,12 @@ from fsae_mbs.drivers import (
 from fsae_mbs.events.definitions import BrakeTest, Skidpad
 from fsae_mbs.units import KPH
 
-RADIUS = Skidpad().radius_m  # skidpad driving line, methods.md: 15.25 / 2 + 3.0 / 2 = 9.125
+RADIUS = Skidpad().radius_m  # skidpad line (docs/procedures.md): 15.25 / 2 + 3.0 / 2 = 9.125
 LIMIT_SPEED = math.sqrt(PlantParameters().friction * G * RADIUS)  # point-mass friction limit
 
 
 def test_brake_test_mini_events_end_on_their_conditions():
-    # the package's brake test, methods.md section 2 mini-events 1-4: launch at 6450 rpm, the
+    # the package's brake test (docs/procedures.md), mini-events 1-4: launch at 6450 rpm, the
     # run to 65.7 km/h, the brake 0.5 s after the throttle lifts, full in 0.2 s, stop 0.36 km/h
     driver = MiniEventDriver(BrakeTest(launch_speed_rpm=6450.0).event(vehicle=None))
     trace = simulate(Plant(), driver, 30.0)

@@ -1,5 +1,5 @@
-"""Events from TOML files: the brake test of methods.md written as a file plays exactly as
-the package's own definition (fsae_mbs.events.definitions.BrakeTest) on the test plant."""
+"""Events from TOML files: the brake test (docs/procedures.md) written as a file plays exactly
+as the package's own definition (fsae_mbs.events.definitions.BrakeTest) on the test plant."""
 
 from pathlib import Path
 from types import SimpleNamespace

@@ -47,7 +47,9 @@ def test_more_front_brake_balance_locks_the_fronts_earlier(vehicle, tmp_path):
                            out_dir=tmp_path / str(balance))  # fmt: skip
         summary = report.summary
         assert summary["all_locked"] and summary["passed"], summary["reason"]
-        assert summary["initial_speed_kph"] == pytest.approx(65.7)  # methods.md brake speed
+        assert summary["initial_speed_kph"] == pytest.approx(
+            65.7
+        )  # brake test speed (docs/procedures.md)
         assert set(summary["lock_time_s"]) == {"fl", "fr", "rl", "rr"}
         delays[balance] = summary["lock_delay_s"]
     assert delays[0.75]["fl"] < delays[0.55]["fl"]

@@ -1,10 +1,10 @@
 """Elastic axle model: normal loads -> ride height and roll.
 
-References: the design position at the static corner loads (car.md: ride-height points at
-z = 151 mm front, 131 mm rear; static loads from the centre of mass); ISO 8855 roll sign;
-and, for a small antisymmetric load, the series roll stiffness of suspension and tyres,
-K = 1 / (1 / K_susp + 1 / (0.5 k_tyre t^2)) with K_susp = 0.5 K_w t^2 + bar (methods.md
-section 6) plus the preload term F0 dMR/dz of a rising-rate linkage.
+References: the design position at the static corner loads (docs/reference_car.md:
+ride-height points at z = 151 mm front, 131 mm rear; static loads from the centre of
+mass); ISO 8855 roll sign; and, for a small antisymmetric load, the series roll stiffness
+of suspension and tyres, K = 1 / (1 / K_susp + 1 / (0.5 k_tyre t^2)) with
+K_susp = 0.5 K_w t^2 + bar, plus the preload term F0 dMR/dz of a rising-rate linkage.
 """
 
 from __future__ import annotations
@@ -22,13 +22,13 @@ from fsae_mbs.kinematics import (
 )
 from fsae_mbs.units import G
 
-RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # car.md, ride_height z
+RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # docs/reference_car.md, ride_height z
 
 
 @pytest.mark.parametrize("axle", ["front", "rear"])
 def test_static_loads_give_the_design_position(reference_vehicle, axle):
     load = static_corner_load_n(reference_vehicle, axle)
-    assert load == pytest.approx(275.0 * G / 4.0)  # 50/50 car (car.md)
+    assert load == pytest.approx(275.0 * G / 4.0)  # 50/50 car (docs/reference_car.md)
     ride, roll = axle_ride_height_and_roll(reference_vehicle, axle, load, load)
     assert ride == pytest.approx(RIDE_HEIGHT_POINT_M[axle], abs=1e-9)
     assert abs(roll) < 1e-12
