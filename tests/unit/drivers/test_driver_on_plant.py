@@ -1,4 +1,4 @@
-"""The mini-event driver playing events on the tests' bicycle plant (plant.py).
+"""The mini-event driver playing events on the tests' bicycle plant (tests/plant.py).
 
 Physics checked: the mini-events end exactly on their conditions, up-shifts happen at the
 shift speed with the clutch open for the shift time, the path follower holds a
@@ -7,11 +7,10 @@ v^2 / R and no steering oscillation, and leaves it (an abort) beyond that limit.
 """
 
 import math
-import sys
-from pathlib import Path as FilePath
 
 import numpy as np
 import pytest
+from plant import G, Plant, PlantParameters, simulate
 
 from fsae_mbs.drivers import (
     Constant,
@@ -34,15 +33,12 @@ from fsae_mbs.drivers import (
 from fsae_mbs.events.definitions import BrakeTest, Skidpad
 from fsae_mbs.units import KPH
 
-sys.path.insert(0, str(FilePath(__file__).parent))
-from plant import G, Plant, PlantParameters, simulate  # noqa: E402
-
-RADIUS = Skidpad().radius_m  # skidpad driving line: 15.25 / 2 + 3.0 / 2 = 9.125
+RADIUS = Skidpad().radius_m  # skidpad line (docs/procedures.md): 15.25 / 2 + 3.0 / 2 = 9.125
 LIMIT_SPEED = math.sqrt(PlantParameters().friction * G * RADIUS)  # point-mass friction limit
 
 
 def test_brake_test_mini_events_end_on_their_conditions():
-    # the package's brake test (docs/procedures.md) mini-events 1-4: launch at 6450 rpm, the
+    # the package's brake test (docs/procedures.md), mini-events 1-4: launch at 6450 rpm, the
     # run to 65.7 km/h, the brake 0.5 s after the throttle lifts, full in 0.2 s, stop 0.36 km/h
     driver = MiniEventDriver(BrakeTest(launch_speed_rpm=6450.0).event(vehicle=None))
     trace = simulate(Plant(), driver, 30.0)

@@ -1,10 +1,10 @@
 """Elastic axle model: normal loads -> ride height and roll.
 
-References: the design position at the static corner loads (docs/fsae_reference.md: points at
-z = 151 mm front, 131 mm rear; static loads from the centre of mass); ISO 8855 roll sign;
-and, for a small antisymmetric load, the series roll stiffness of suspension and tyres,
-K = 1 / (1 / K_susp + 1 / (0.5 k_tyre t^2)) with K_susp = 0.5 K_w t^2 + bar (docs/procedures.md,
-Suspension kinematics) plus the preload term F0 dMR/dz of a rising-rate linkage.
+References: the design position at the static corner loads (docs/fsae_reference.md:
+ride-height points at z = 151 mm front, 131 mm rear; static loads from the centre of
+mass); ISO 8855 roll sign; and, for a small antisymmetric load, the series roll stiffness
+of suspension and tyres, K = 1 / (1 / K_susp + 1 / (0.5 k_tyre t^2)) with
+K_susp = 0.5 K_w t^2 + bar, plus the preload term F0 dMR/dz of a rising-rate linkage.
 """
 
 from __future__ import annotations
@@ -20,10 +20,9 @@ from fsae_mbs.kinematics import (
     static_corner_load_n,
     sweep_roll,
 )
-from fsae_mbs.kinematics.elastic import tyre_model
 from fsae_mbs.units import G
 
-RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # ride_height points, z
+RIDE_HEIGHT_POINT_M = {"front": 0.151, "rear": 0.131}  # docs/fsae_reference.md, ride_height z
 
 
 @pytest.mark.parametrize("axle", ["front", "rear"])
@@ -88,7 +87,7 @@ def test_small_roll_matches_series_roll_stiffness(reference_vehicle, axle):
     rolled = sweep_roll(vehicle, axle, np.array([-1e-4, 1e-4]))
     travel_per_roll = np.diff(rolled["right"]["travel_mm"])[0] * 1e-3 / 2e-4
     k_susp = roll_stiffness(vehicle, axle)["total"] + 2.0 * preload * dmr_dz * travel_per_roll**2
-    k_tyre = tyre_model(vehicle).vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa)
+    k_tyre = vehicle.tyre.vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa)
     k_series = 1.0 / (1.0 / k_susp + 1.0 / (0.5 * k_tyre * track**2))
     assert roll == pytest.approx(moment / k_series, rel=0.01)
 
@@ -131,7 +130,7 @@ def test_small_heave_matches_series_ride_rate(reference_vehicle, heave_rate):
     k = vehicle.setup.front.spring_rate_n_per_m
     wheel_rate = k * mr[1] ** 2 + preload * (mr[2] - mr[0]) / (2.0 * h)
     wheel_rate += 0.5 * heave_rate * mr[1] ** 2
-    k_tyre = tyre_model(vehicle).vertical_stiffness(vehicle.setup.front.tyre_pressure_pa)
+    k_tyre = vehicle.tyre.vertical_stiffness(vehicle.setup.front.tyre_pressure_pa)
     expected = delta / wheel_rate + delta / k_tyre
     assert RIDE_HEIGHT_POINT_M[axle] - ride == pytest.approx(expected, rel=0.01)
 
