@@ -9,7 +9,7 @@ Quick use::
     import fsae_mbs
     car = fsae_mbs.load_vehicle("vehicles/fsae_reference")
     fsae_mbs.axle_metrics(car, "front")["kpi_deg"]
-    fsae_mbs.run_event("skidpad", car, quick=True).summary
+    fsae_mbs.run_event("skidpad", car, quick=True).summary  # an Outcome: .status, .save()
     fsae_mbs.simulate_lap(car, fsae_mbs.load_track("tracks/fsae_autocross.csv")).lap_time_s
 """
 
@@ -33,8 +33,10 @@ _LAZY = {
     "SimulationSettings": "fsae_mbs.mbs",
     "solve_static": "fsae_mbs.mbs",
     "Result": "fsae_mbs.result",
-    "run_event": "fsae_mbs.events",
-    "run_all": "fsae_mbs.events",
+    "Outcome": "fsae_mbs.result",
+    "Status": "fsae_mbs.result",
+    "run_event": "fsae_mbs.events.registry",
+    "run_all": "fsae_mbs.events.registry",
     "load_track": "fsae_mbs.reduced",
     "simulate_lap": "fsae_mbs.reduced",
     "build_envelope": "fsae_mbs.reduced",

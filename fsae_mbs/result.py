@@ -324,15 +324,16 @@ class Outcome:
         return to_jsonable(data)
 
     def save(self, folder: str | Path, summary_name: str = "summary.json") -> list[Path]:
-        """Write the channel sets (CSV), the plots and the JSON summary into ``folder``."""
+        """Write the channel sets (CSV), the plots and the JSON summary into ``folder``; the
+        summary lists every file written (itself last) under ``files``. Returns them."""
         folder = Path(folder)
         folder.mkdir(parents=True, exist_ok=True)
         files = [result.save(folder / f"{stem}.csv") for stem, result in self.channels.items()]
         if self.plots is not None:
             files += self.plots(self, folder)
-        summary_file = folder / summary_name
-        summary_file.write_text(json_text({**self.to_json(), "files": [str(f) for f in files]}))
-        return [*files, summary_file]
+        files.append(folder / summary_name)
+        files[-1].write_text(json_text({**self.to_json(), "files": [str(f) for f in files]}))
+        return files
 
 
 def _is_scalar(value) -> bool:

@@ -1,38 +1,35 @@
-"""The FSAE tests as declarative mini-event lists, their runners, search, plots and CLI.
+"""The FSAE tests: one module per event (procedure, run, key figures, plots), their
+registry, the backends they run on, the limit-speed search and the CLI.
 
-Cheap to import: the full-vehicle model (Exudyn) loads only when an event runs on it.
+Cheap to import (names load on first use): the full-vehicle model (Exudyn) loads only
+when an event runs on it. ``run_event(name, vehicle, ...)`` and ``run_all(vehicle, ...)``
+return :class:`~fsae_mbs.result.Outcome` objects; ``outcome.save(folder)`` writes them.
 """
 
-from fsae_mbs.events.backend import FullModelBackend, RunOutput
-from fsae_mbs.events.definitions import (
-    PROCEDURES,
-    AccelerationEvent,
-    AckermannTest,
-    BrakeTest,
-    Skidpad,
-    StepSteerSeries,
-    TiltTest,
-    select_gear,
-)
-from fsae_mbs.events.runners import (
-    EVENT_ORDER,
-    RUNNERS,
-    EventReport,
-    run_acceleration,
-    run_ackermann,
-    run_all,
-    run_brake,
-    run_event,
-    run_skidpad,
-    run_step_steer,
-    run_tilt,
-)
-from fsae_mbs.events.search import SearchOutcome, SearchRun, limit_speed_search
+from __future__ import annotations
 
-__all__ = [
-    "EVENT_ORDER", "PROCEDURES", "RUNNERS", "AccelerationEvent", "AckermannTest", "BrakeTest",
-    "EventReport", "FullModelBackend", "RunOutput", "SearchOutcome", "SearchRun", "Skidpad",
-    "StepSteerSeries", "TiltTest", "limit_speed_search", "run_acceleration", "run_ackermann",
-    "run_all", "run_brake", "run_event", "run_skidpad", "run_step_steer", "run_tilt",
-    "select_gear",
-]  # fmt: skip
+from fsae_mbs._lazy import lazy_names
+
+#: Public names and the module that holds each.
+_LAZY = {
+    "EVENTS": "fsae_mbs.events.registry",
+    "NAMES": "fsae_mbs.events.registry",
+    "run_event": "fsae_mbs.events.registry",
+    "run_all": "fsae_mbs.events.registry",
+    "FullModelBackend": "fsae_mbs.events.backend",
+    "RunOutput": "fsae_mbs.events.backend",
+    "TiltTest": "fsae_mbs.events.tilt",
+    "BrakeTest": "fsae_mbs.events.brake",
+    "AccelerationEvent": "fsae_mbs.events.acceleration",
+    "Skidpad": "fsae_mbs.events.skidpad",
+    "AckermannTest": "fsae_mbs.events.ackermann",
+    "StepSteerSeries": "fsae_mbs.events.step_steer",
+    "select_gear": "fsae_mbs.events.procedure",
+    "SearchOutcome": "fsae_mbs.events.search",
+    "SearchRun": "fsae_mbs.events.search",
+    "limit_speed_search": "fsae_mbs.events.search",
+}
+
+__all__ = sorted(_LAZY)
+
+__getattr__, __dir__ = lazy_names(__name__, _LAZY)

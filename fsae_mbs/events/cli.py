@@ -1,29 +1,34 @@
 """``fsae-mbs event NAME VEHICLE_DIR`` and ``fsae-mbs events VEHICLE_DIR``.
 
-Only argparse at module level: the event code (and Exudyn) load inside the handlers.
+Only argparse and the event registry at module level: the event code (and Exudyn) load
+inside the handlers. The handlers print and save what the events return
+(:meth:`~fsae_mbs.result.Outcome.save` into ``OUT/NAME``).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+from pathlib import Path
 
-EVENT_NAMES = ("tilt", "brake", "acceleration", "skidpad", "ackermann", "step-steer")
+from fsae_mbs.events.registry import EVENTS, NAMES
 
 
 def register(subparsers) -> None:
     """Add the ``event`` and ``events`` subcommands."""
+    listing = "; ".join(f"{entry.name}: {entry.title}" for entry in EVENTS)
     one = subparsers.add_parser(
         "event", help="run one FSAE test on the full-vehicle model",
-        description="Run one FSAE test (methods.md section 2) on the full-vehicle model; "
-        "writes summary.json, channels and plots under OUT/NAME.",
+        description="Run one FSAE test (docs/procedures.md) on the full-vehicle model; "
+        f"writes summary.json, channels and plots under OUT/NAME. Tests: {listing}.",
     )  # fmt: skip
-    one.add_argument("name", metavar="NAME", choices=EVENT_NAMES, help=", ".join(EVENT_NAMES))
+    one.add_argument("name", metavar="NAME", choices=NAMES, help=", ".join(NAMES))
     common_options(one)
     one.add_argument("--json", action="store_true", help="print the summary as JSON")
     one.set_defaults(handler=run_one)
     every = subparsers.add_parser(
         "events", help="run every FSAE test and print one summary table",
-        description="Run tilt, brake, acceleration, Ackermann, skidpad and step-steer tests.",
+        description=f"Run the {', '.join(NAMES)} tests, in this order, and print one table.",
     )  # fmt: skip
     common_options(every)
     every.set_defaults(handler=run_every)
@@ -54,38 +59,50 @@ def _vehicle(args):
     return load_vehicle(args.vehicle_dir, setup=setup).on_road(args.road_friction)
 
 
+def _save(outcome, folder: Path) -> dict:
+    """Write the outcome into ``folder``; its JSON summary as written (with the files)."""
+    outcome.save(folder)
+    return json.loads((folder / "summary.json").read_text())
+
+
 def run_one(args) -> int:
     """Handler of ``fsae-mbs event``."""
     from fsae_mbs.events.progress import Progress
-    from fsae_mbs.events.report import json_text, summary_lines
-    from fsae_mbs.events.runners import run_event
+    from fsae_mbs.events.registry import run_event
+    from fsae_mbs.events.report import summary_lines
+    from fsae_mbs.result import json_text
 
     vehicle = _vehicle(args)
     progress = Progress()
-    report = run_event(args.name, vehicle, quick=args.quick, out_dir=args.out, progress=progress)
+    outcome = run_event(args.name, vehicle, quick=args.quick, progress=progress)
     progress.close()
+    written = _save(outcome, Path(args.out) / args.name)
     if args.json:
-        print(json_text(report.summary), end="")
+        print(json_text(written), end="")
     else:
-        print("\n".join(summary_lines({args.name: report})))
+        print("\n".join(summary_lines({args.name: outcome})))
         print(f"\nplots, channels (result.csv) and summary.json in {args.out}/{args.name}/")
     return 0
 
 
 def run_every(args) -> int:
     """Handler of ``fsae-mbs events``."""
-    from pathlib import Path
-
     from fsae_mbs.events.progress import Progress
+    from fsae_mbs.events.registry import run_all
     from fsae_mbs.events.report import summary_lines, write_overview
-    from fsae_mbs.events.runners import run_all
 
+    out = Path(args.out)
     vehicle = _vehicle(args)
+    written: dict[str, dict] = {}
+
+    def save(name, outcome) -> None:
+        written[name] = _save(outcome, out / name)
+
     progress = Progress()
-    reports = run_all(vehicle, quick=args.quick, out_dir=args.out, progress=progress)
+    outcomes = run_all(vehicle, quick=args.quick, progress=progress, on_outcome=save)
     progress.close()
-    lines = summary_lines(reports)
-    overview = write_overview(reports, Path(args.out), lines)
+    lines = summary_lines(outcomes)
+    overview = write_overview(written, out, lines)
     print("\n".join(lines))
     print(
         f"\nplots, channels (result.csv) and summary.json of each event in {args.out}/<event>/;"

@@ -1,9 +1,29 @@
-"""Progress display on stderr: one updating line on a terminal, plain lines otherwise."""
+"""Progress display on stderr: one updating line on a terminal, plain lines otherwise.
+
+A line that closes an event is an :class:`EventDone` (a string that carries the event's
+status): the display keeps it on screen and moves to a new line.
+"""
 
 from __future__ import annotations
 
 import sys
 import time
+
+from fsae_mbs.result import Status
+
+
+class EventDone(str):
+    """A progress line that closes an event, with the event's :class:`Status`.
+
+    Still a plain string to any other progress callable (``print``, ``list.append``).
+    """
+
+    status: Status
+
+    def __new__(cls, text: str, status: Status):
+        line = super().__new__(cls, text)
+        line.status = Status(status)
+        return line
 
 
 class Progress:
@@ -26,7 +46,7 @@ class Progress:
         if self.tty:
             self.stream.write("\r" + line.ljust(self._width))
             self._width = len(line)
-            if message.startswith("[") and ("passed" in message or "NOT" in message):
+            if isinstance(message, EventDone):
                 self.stream.write("\n")
                 self._width = 0
         else:

@@ -1,0 +1,237 @@
+"""Step-steer series (docs/procedures.md, Step-steer series): steady states at constant
+speed after successive steering-wheel steps, and the understeer gradient K_us.
+
+The front steer angle of each steady state is the mean of the front road-wheel angle
+channels where the model gives them, else tau_s x steering-wheel angle, with tau_s from
+the Ackermann test (the registry passes it) or the geometric estimate. Passes with two or
+more steady states (a series that ends at the car's limit still gives a gradient).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fsae_mbs.drivers import (
+    Constant,
+    EndCondition,
+    Event,
+    Machine,
+    MiniEvent,
+    Road,
+    SpinAbort,
+    Step,
+    time_over,
+)
+from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events.procedure import road_friction, select_gear
+from fsae_mbs.events.report import number
+from fsae_mbs.result import Outcome, Status
+from fsae_mbs.units import KPH, G
+
+NAME = "step-steer"
+#: The gradient's figures, None until two steady states give them.
+FIT_KEYS = ("k_us_rad_per_g", "slope_rad_per_g", "intercept_rad", "beta_gradient_deg_per_g",
+            "linear_limit_g")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class StepSteerSeries:
+    """Constant speed 50 km/h, ten steering-wheel steps of 4 deg, each held until steady."""
+
+    speed_kph: float = 50.0
+    step_deg: float = 4.0
+    steps: int = 10
+    step_time_s: float = 0.2  #: duration of each steering transition
+    steady_window_s: float = 1.0
+    steady_tolerance_deg_per_s: float = 0.3  #: yaw-rate spread over the window
+    min_time_s: float = 2.0
+    max_time_s: float = 8.0
+    lead_in_s: float = 1.0  #: straight running at speed before the first step
+    road_friction: float | None = None  #: None: the vehicle's road
+    gear: int | None = None
+    max_side_slip_deg: float = 15.0  #: the car has left the linear range for good: stop
+
+    def quick(self) -> StepSteerSeries:
+        return dataclasses.replace(self, steps=5, steady_window_s=0.6, min_time_s=1.2,
+                                   lead_in_s=0.5)  # fmt: skip
+
+    @property
+    def end_time_s(self) -> float:
+        """How long the model may run, s."""
+        return self.lead_in_s + self.steps * self.max_time_s + 1.0
+
+    def event(self, vehicle) -> Event:
+        speed = self.speed_kph * KPH
+        gear = self.gear or select_gear(vehicle.powertrain, speed)
+        held = dict(throttle=Machine(speed), brake=Machine(speed), clutch=Constant(0.0),
+                    gear=Constant(gear))  # fmt: skip
+        minis = [
+            MiniEvent("straight", (time_over(self.lead_in_s),), steering=Constant(0.0), **held)
+        ]
+        for index in range(1, self.steps + 1):
+            steady = EndCondition(
+                "yaw_rate_deg_per_s", "steady", tolerance=self.steady_tolerance_deg_per_s,
+                hold_s=self.steady_window_s, group="steady",
+            )  # fmt: skip
+            settled = EndCondition("time_s", ">", self.min_time_s, group="steady")
+            minis.append(
+                MiniEvent(
+                    f"step {index}",
+                    (steady, settled, time_over(self.max_time_s)),
+                    steering=Step(math.radians(self.step_deg), self.step_time_s, relative=True),
+                    **held,
+                    max_duration_s=self.max_time_s + 1.0,
+                )  # fmt: skip
+            )
+        return Event(
+            "step-steer", tuple(minis), aborts=(SpinAbort(self.max_side_slip_deg),),
+            initial_speed_m_per_s=speed, initial_gear=gear,
+            road=Road(friction_scale=road_friction(self, vehicle)),
+            description=f"{self.steps} steering steps of {self.step_deg:g} deg at "
+            f"{self.speed_kph:g} km/h",
+        )  # fmt: skip
+
+
+def run(
+    vehicle,
+    procedure: StepSteerSeries | None = None,
+    *,
+    quick=False,
+    backend=None,
+    progress: common.Progress = common.quiet,
+    tau_s: float | None = None,
+) -> Outcome:
+    """Step-steer series at constant speed: steady states and the understeer gradient.
+
+    ``tau_s``: the steering ratio for the front steer angle where the model gives no
+    road-wheel angles (None: the geometric estimate).
+    """
+    from fsae_mbs.drivers import steering_ratio_estimate
+
+    procedure = common.chosen(procedure, StepSteerSeries, quick, vehicle)
+    progress(
+        f"step-steer: {procedure.steps} x {procedure.step_deg:g} deg "
+        f"at {procedure.speed_kph:g} km/h"
+    )
+    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend)
+    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
+    verdict = common.run_verdict(output)
+    trace = output.trace
+    time_s = trace["time_s"]
+    front_steer = common.front_steer_deg(output.channels, time_s)
+    if front_steer is not None:
+        road_wheel = np.radians(front_steer)
+        source = "front road-wheel angle channels"
+    else:
+        tau_s = tau_s or steering_ratio_estimate(vehicle)
+        road_wheel = tau_s * trace["steering_wheel_rad"]
+        source = f"tau_s = {tau_s:.4f} x steering-wheel angle"
+    points = []
+    for record in output.driver.log:
+        if not record.name.startswith("step") or record.end_time_s is None:
+            continue
+        spread = analysis.steady_spread(
+            time_s, trace["yaw_rate_rad_per_s"], record.end_time_s, procedure.steady_window_s
+        )
+        if math.degrees(spread) > procedure.steady_tolerance_deg_per_s:
+            continue  # ended on its time limit or by an abort, not in a steady state
+        points.append(_steady_point(trace, road_wheel, record.end_time_s, procedure))
+    summary["steer_source"] = source
+    summary["points"] = [_point_summary(p) for p in points]
+    summary.update(dict.fromkeys(FIT_KEYS))
+    if len(points) >= 2:
+        fit = analysis.understeer_gradient(points, vehicle.wheelbase_m)
+        summary.update({key: fit[key] for key in FIT_KEYS})
+        summary["linear_points"] = fit["linear_points"]
+        summary["fit_speed_kph"] = fit["speed_m_per_s"] / KPH
+        summary["tau_s"] = float(np.mean([p.steer_rad / p.steering_wheel_rad for p in points]))
+    else:
+        verdict.fail(f"only {len(points)} steady state(s): no gradient")
+        summary["tau_s"] = None
+    if len(points) < procedure.steps and verdict.passed:
+        verdict.reason = f"{len(points)} of {procedure.steps} steps steady"
+    if output.driver.outcome is None or not output.driver.outcome.completed:
+        # the series ends at the limit: still a result
+        status = Status.PASSED if len(points) >= 2 else verdict.status
+        why = f"stopped after {len(points)} steady steps: {verdict.reason}"
+        verdict = common.Verdict(status, why)
+    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+
+
+def _steady_point(trace, road_wheel, end_time_s: float, procedure) -> analysis.SteadyPoint:
+    """Means over the steady window that closes a step."""
+
+    def mean(values):
+        return analysis.steady_mean(trace["time_s"], values, end_time_s, procedure.steady_window_s)
+
+    return analysis.SteadyPoint(
+        steering_wheel_rad=mean(trace["steering_wheel_rad"]),
+        steer_rad=mean(road_wheel),
+        lat_acc_m_per_s2=mean(trace["ay_m_per_s2"]),
+        side_slip_rad=mean(trace["side_slip_rad"]),
+        speed_m_per_s=mean(trace["speed_m_per_s"]),
+        yaw_rate_rad_per_s=mean(trace["yaw_rate_rad_per_s"]),
+    )
+
+
+def _point_summary(point: analysis.SteadyPoint) -> dict:
+    return {
+        "steering_wheel_deg": math.degrees(point.steering_wheel_rad),
+        "steer_deg": math.degrees(point.steer_rad),
+        "lat_acc_g": point.lat_acc_m_per_s2 / G,
+        "side_slip_deg": math.degrees(point.side_slip_rad),
+        "speed_kph": point.speed_m_per_s / KPH,
+        "yaw_rate_deg_per_s": math.degrees(point.yaw_rate_rad_per_s),
+    }
+
+
+def key_figures(summary: dict) -> str:
+    """The step-steer series' line of the events table."""
+    return (
+        f"K_us {number(summary.get('k_us_rad_per_g'), '{:.4f}')} rad/g, "
+        f"{len(summary.get('points') or [])} points"
+    )
+
+
+def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
+    """``steer_vs_lateral_acceleration.png``: the steady states and the linear fit."""
+    summary = outcome.summary
+    points = summary["points"]
+    if not points:
+        return []
+    slope = summary["slope_rad_per_g"]
+    intercept = summary["intercept_rad"]
+    figure = step_steer_plot(
+        [p["lat_acc_g"] for p in points],
+        [p["steer_deg"] for p in points],
+        [p["side_slip_deg"] for p in points],
+        None if slope is None else math.degrees(slope),
+        Path(folder) / "steer_vs_lateral_acceleration.png",
+        fit_intercept_deg=0.0 if intercept is None else math.degrees(intercept),
+    )
+    return [figure]
+
+
+def step_steer_plot(lat_acc_g, steer_deg, side_slip_deg, fit_slope_deg_per_g, file: Path,
+                    fit_intercept_deg: float = 0.0) -> Path:  # fmt: skip
+    """Steady-state road-wheel steer and side-slip against lateral acceleration."""
+    figure, (steer_axis, slip_axis) = plots.new_figure(2)
+    lat_acc_g = np.asarray(lat_acc_g)
+    steer_axis.plot(lat_acc_g, steer_deg, "C0o-", label="steady states")
+    if fit_slope_deg_per_g is not None and lat_acc_g.size:
+        line = np.linspace(0.0, lat_acc_g.max(), 20)
+        fit = fit_intercept_deg + fit_slope_deg_per_g * line
+        steer_axis.plot(line, fit, "k--", label="linear fit")
+    steer_axis.set(xlabel="lateral acceleration [g]", ylabel="front steer angle [deg]",
+                   title="Step-steer series")  # fmt: skip
+    slip_axis.plot(lat_acc_g, side_slip_deg, "C1o-")
+    slip_axis.set(xlabel="lateral acceleration [g]", ylabel="side-slip [deg]")
+    for axis in (steer_axis, slip_axis):
+        axis.grid(True, alpha=0.3)
+    steer_axis.legend()
+    return plots.save_figure(figure, file)

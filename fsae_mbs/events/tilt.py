@@ -1,0 +1,161 @@
+"""Tilt test (docs/procedures.md, Tilt test): the car at rest on a platform tilting about its
+x axis; every tyre's normal force against platform angle.
+
+The platform tilts so that the car's left side rises (the left wheels are uphill). Passes
+when every tyre's load stays above the procedure's minimum up to the final angle.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+
+from fsae_mbs.drivers import Constant, Event, MiniEvent, Road, WheelLiftAbort, time_over
+from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import channels as ch
+from fsae_mbs.events.procedure import road_friction
+from fsae_mbs.events.report import number, per_item
+from fsae_mbs.result import Outcome
+from fsae_mbs.units import G
+
+NAME = "tilt"
+
+
+@dataclass(frozen=True)
+class TiltTest:
+    """Car at rest on a platform tilting about its x axis, 1 deg/s to 60 deg."""
+
+    rate_deg_per_s: float = 1.0
+    max_angle_deg: float = 60.0
+    settle_s: float = 0.5  #: at rest on the level platform before it starts to tilt (the
+    #: model's start from its static solution rings for about 0.2 s)
+    min_normal_force_n: float = 0.0  #: pass if every tyre's load stays above this
+    road_friction: float | None = None  #: None: the vehicle's road
+
+    def quick(self) -> TiltTest:
+        return dataclasses.replace(self, rate_deg_per_s=5.0)
+
+    @property
+    def duration_s(self) -> float:
+        return self.settle_s + self.max_angle_deg / self.rate_deg_per_s
+
+    def event(self, vehicle=None) -> Event:
+        road = Road(
+            "tilt",
+            friction_scale=road_friction(self, vehicle),
+            parameters={
+                "rate_rad_per_s": math.radians(self.rate_deg_per_s),
+                "max_angle_rad": math.radians(self.max_angle_deg),
+                "start_time_s": self.settle_s,
+            },
+        )
+        hold = MiniEvent(
+            "tilt",
+            (time_over(self.duration_s),),
+            steering=Constant(0.0),
+            throttle=Constant(0.0),
+            brake=Constant(1.0),
+            clutch=Constant(1.0),
+            gear=Constant(0),
+            max_duration_s=self.duration_s + 1.0,
+        )
+        return Event(
+            "tilt", (hold,), aborts=(WheelLiftAbort(self.min_normal_force_n),), road=road,
+            initial_gear=0, description="tilt table: normal forces against platform angle",
+        )  # fmt: skip
+
+
+def run(
+    vehicle,
+    procedure: TiltTest | None = None,
+    *,
+    quick=False,
+    backend=None,
+    progress: common.Progress = common.quiet,
+) -> Outcome:
+    """Tilt-table test: every tyre's normal force against platform angle."""
+    procedure = common.chosen(procedure, TiltTest, quick, vehicle)
+    progress(
+        f"tilt: platform to {procedure.max_angle_deg:g} deg at {procedure.rate_deg_per_s:g} deg/s"
+    )
+    output = common.drive(vehicle, procedure.event(vehicle), procedure.duration_s + 0.2, backend)
+    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
+    verdict = common.run_verdict(output)
+    forces = normal_forces(output.channels)
+    if forces is None:
+        verdict.error("the model gave no normal-force channels")
+        return common.finish(NAME, vehicle, summary, verdict, [output])
+    time_s = output.channel(ch.TIME)
+    angle = platform_angle_deg(output.channels, procedure)
+    figures = analysis.tilt_summary(angle, forces, procedure.min_normal_force_n)
+    total = sum(forces.values())
+    weight_n = vehicle.mass.total_mass_kg * G
+    weight = weight_n * np.cos(np.radians(angle))
+    settled = time_s > procedure.settle_s
+    error = np.abs(total - weight)[settled]
+    passed = figures.pop("passed")
+    summary.update(figures)
+    summary["max_fz_sum_error_n"] = float(error.max()) if error.size else None
+    summary["weight_n"] = float(weight_n)
+    # the event's one abort is the wheel lift (its mini-event ends on time otherwise)
+    outcome = output.driver.outcome
+    lifted = bool(outcome and not outcome.completed)
+    summary["lift_angle_deg"] = float(angle[-1]) if lifted else None
+    if not passed:
+        verdict.fail(f"{figures['lowest_wheel']} unloaded at {figures['angle_deg_at_min']:.1f} deg")
+    plots_of = partial(write_plots, procedure=procedure)
+    return common.finish(NAME, vehicle, summary, verdict, [output], plots=plots_of)
+
+
+def normal_forces(model) -> dict[str, np.ndarray] | None:
+    """Each tyre's normal force channel, N; None when the model gives not all of them."""
+    if model is None or ch.TIME not in model:
+        return None
+    if not all(name in model for name in ch.NORMAL_FORCE.values()):
+        return None
+    return {code: model[name] for code, name in ch.NORMAL_FORCE.items()}
+
+
+def platform_angle_deg(model, procedure: TiltTest) -> np.ndarray:
+    """The platform angle at each model sample: the model's channel, else the procedure's
+    ramp (level for ``settle_s``, then ``rate_deg_per_s`` up to ``max_angle_deg``), deg."""
+    if ch.ROAD_TILT_DEG in model:
+        return model[ch.ROAD_TILT_DEG]
+    started = np.clip(model[ch.TIME] - procedure.settle_s, 0.0, None)
+    return np.minimum(started * procedure.rate_deg_per_s, procedure.max_angle_deg)
+
+
+def key_figures(summary: dict) -> str:
+    """The tilt's line of the events table."""
+    return (
+        per_item("min Fz", summary.get("min_fz_n"), "{:.0f} N")
+        + f" at {number(summary.get('angle_deg_at_min'), '{:.1f}')} deg"
+    )
+
+
+def write_plots(outcome: Outcome, folder: Path, procedure: TiltTest) -> list[Path]:
+    """``normal_forces.png``: each tyre's normal force against platform angle."""
+    model = outcome.channels.get("result")
+    forces = normal_forces(model)
+    if forces is None:
+        return []
+    angle = platform_angle_deg(model, procedure)
+    return [tilt_plot(angle, forces, Path(folder) / "normal_forces.png")]
+
+
+def tilt_plot(angle_deg, normal_forces_n: Mapping[str, np.ndarray], file: Path) -> Path:
+    """Each tyre's normal force against platform angle."""
+    figure, (axis,) = plots.new_figure()
+    for code, fz in normal_forces_n.items():
+        axis.plot(angle_deg, fz, plots.CORNER_STYLE.get(code, "-"), label=code)
+    axis.axhline(0.0, color="k", lw=0.8)
+    axis.set(xlabel="platform angle [deg]", ylabel="normal force [N]", title="Tilt test")
+    axis.legend()
+    axis.grid(True, alpha=0.3)
+    return plots.save_figure(figure, file)
