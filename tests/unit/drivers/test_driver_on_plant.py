@@ -31,7 +31,7 @@ from fsae_mbs.drivers import (
     WheelLiftAbort,
     time_over,
 )
-from fsae_mbs.events.definitions import BrakeTest, Skidpad
+from fsae_mbs.events import BrakeTest, Skidpad
 from fsae_mbs.units import KPH
 
 sys.path.insert(0, str(FilePath(__file__).parent))

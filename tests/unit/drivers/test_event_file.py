@@ -10,7 +10,7 @@ import pytest
 from fsae_mbs.drivers import MiniEventDriver
 from fsae_mbs.drivers.event_file import load_event
 from fsae_mbs.errors import InputError
-from fsae_mbs.events.definitions import BrakeTest
+from fsae_mbs.events import BrakeTest
 
 sys.path.insert(0, str(Path(__file__).parent))
 from plant import Plant, simulate  # noqa: E402

@@ -20,6 +20,7 @@ class PlantBackend:
     def __init__(self, **parameters):
         self.parameters = parameters
         self.runs = 0
+        self.outputs = []  #: every RunOutput, in order (the driver's own record of a run)
 
     def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
         plant = Plant.at_speed(event.initial_speed_m_per_s, max(event.initial_gear, 1),
@@ -31,4 +32,6 @@ class PlantBackend:
         self.runs += 1
         names = [k for k in trace if k.startswith(("fz_", "spin_"))]
         channels = {"time_s": trace["time_s"], **{name: trace[name] for name in names}}
-        return RunOutput(channels, driver, None, None, time.perf_counter() - start)
+        output = RunOutput(channels, driver, None, None, time.perf_counter() - start)
+        self.outputs.append(output)
+        return output

@@ -4,7 +4,8 @@ Physics checked on figures the plant fixes: the Ackermann test returns the plant
 steering ratio (0.18), a higher front brake balance locks the fronts earlier, the skidpad
 lateral acceleration is v^2 / R of its path and its circle time 2 pi R / v, the step-steer
 K_us is its slope minus l g / v^2, the photocell time matches the trace. Failures report
-passed: false with a reason and still write their summary.
+passed: false and a status (failed: the criterion not met; error: the model could not run
+the event) with a reason, and still save their summary.
 """
 
 import dataclasses
@@ -18,8 +19,9 @@ import pytest
 from support import REFERENCE_CAR
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.events.definitions import Skidpad, StepSteerSeries
-from fsae_mbs.events.runners import run_all, run_event
+from fsae_mbs.events import Skidpad, StepSteerSeries
+from fsae_mbs.events.registry import run_all, run_event
+from fsae_mbs.result import Status
 from fsae_mbs.units import KPH, G
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -36,8 +38,9 @@ def vehicle():
 
 
 def test_ackermann_returns_the_plant_steering_ratio(vehicle, tmp_path):
-    report = run_event("ackermann", vehicle, quick=True, backend=PlantBackend(), out_dir=tmp_path)
-    assert report.summary["passed"]
+    report = run_event("ackermann", vehicle, quick=True, backend=PlantBackend())
+    report.save(tmp_path / "ackermann")
+    assert report.summary["passed"] and report.status is Status.PASSED
     assert report.summary["tau_s"] == pytest.approx(PLANT_STEERING_RATIO, rel=0.01)
     written = json.loads((tmp_path / "ackermann" / "summary.json").read_text())
     assert written["tau_s"] == pytest.approx(report.summary["tau_s"])
@@ -48,11 +51,11 @@ def test_more_front_brake_balance_locks_the_fronts_earlier(vehicle, tmp_path):
     delays = {}
     for balance in (0.55, 0.75):
         setup = vehicle.setup.with_values({"brake_balance_front": balance})
-        report = run_event("brake", vehicle.with_setup(setup), quick=True, backend=PlantBackend(),
-                           out_dir=tmp_path / str(balance))  # fmt: skip
+        report = run_event("brake", vehicle.with_setup(setup), quick=True, backend=PlantBackend())
+        report.save(tmp_path / str(balance) / "brake")
         summary = report.summary
         assert summary["all_locked"] and summary["passed"], summary["reason"]
-        assert summary["initial_speed_kph"] == pytest.approx(65.7)  # methods.md brake speed
+        assert summary["initial_speed_kph"] == pytest.approx(65.7)  # docs/procedures.md, Brake test
         assert set(summary["lock_time_s"]) == {"fl", "fr", "rl", "rr"}
         delays[balance] = summary["lock_delay_s"]
     assert delays[0.75]["fl"] < delays[0.55]["fl"]
@@ -61,10 +64,12 @@ def test_more_front_brake_balance_locks_the_fronts_earlier(vehicle, tmp_path):
 
 
 def test_acceleration_time_is_taken_between_the_photocells(vehicle):
-    report = run_event("acceleration", vehicle, backend=PlantBackend())
-    summary, trace = report.summary, report.runs[0].trace
+    backend = PlantBackend()
+    report = run_event("acceleration", vehicle, backend=backend)
+    (run,) = backend.outputs
+    summary, trace = report.summary, run.trace
     assert summary["passed"], summary["reason"]
-    assert summary["shift_times_s"] == pytest.approx(report.runs[0].driver.shift_times_s, abs=1e-4)
+    assert summary["shift_times_s"] == pytest.approx(run.driver.shift_times_s, abs=1e-4)
     start = trace["time_s"][trace["distance_m"] >= 0.3][0]
     finish = trace["time_s"][trace["distance_m"] >= 75.0][0]
     assert summary["time_s"] == pytest.approx(finish - start, abs=0.011)  # one driver step
@@ -73,7 +78,8 @@ def test_acceleration_time_is_taken_between_the_photocells(vehicle):
 
 
 def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle, tmp_path):
-    report = run_event("skidpad", vehicle, quick=True, backend=PlantBackend(), out_dir=tmp_path)
+    report = run_event("skidpad", vehicle, quick=True, backend=PlantBackend())
+    report.save(tmp_path / "skidpad")
     summary = report.summary
     assert summary["passed"], summary["reason"]
     radius = Skidpad().radius_m
@@ -89,12 +95,14 @@ def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle, tmp_path):
 
 
 def test_skidpad_without_grip_reports_no_stable_speed(vehicle, tmp_path):
-    report = run_event("skidpad", vehicle, quick=True, backend=PlantBackend(friction=0.2),
-                       out_dir=tmp_path)  # fmt: skip
+    report = run_event("skidpad", vehicle, quick=True, backend=PlantBackend(friction=0.2))
+    report.save(tmp_path / "skidpad")
     summary = json.loads((tmp_path / "skidpad" / "summary.json").read_text())
     assert summary["passed"] is False and "no stable speed" in summary["reason"]
     assert summary["circle_time_s"] is None and summary["search"]["runs"]
     assert report.summary["passed"] is False
+    # the car ran and lost the line at every speed: failed, not an error
+    assert report.status is Status.FAILED and summary["status"] == "failed"
 
 
 def test_step_steer_k_us_is_the_slope_minus_l_g_over_v2(vehicle):
@@ -132,12 +140,13 @@ def test_step_steer_keeps_only_steps_that_reached_a_steady_state(vehicle):
 
 def test_events_run_all_in_order_and_write_every_summary(vehicle, tmp_path):
     messages = []
-    reports = run_all(vehicle, quick=True, backend=_NoTiltPlant(), out_dir=tmp_path,
-                      progress=messages.append)  # fmt: skip
+    reports = run_all(vehicle, quick=True, backend=_NoTiltPlant(), progress=messages.append,
+                      on_outcome=lambda name, outcome: outcome.save(tmp_path / name))  # fmt: skip
     assert list(reports) == ["tilt", "brake", "acceleration", "ackermann", "skidpad", "step-steer"]
     for name in reports:
         assert (tmp_path / name / "summary.json").exists()
     assert reports["tilt"].summary["passed"] is False  # the plant has no tilting platform
+    assert reports["tilt"].status is Status.ERROR  # nor normal forces: the test cannot run
     tau = reports["ackermann"].summary["tau_s"]
     assert reports["step-steer"].summary["steer_source"].startswith(f"tau_s = {tau:.4f}")
     assert any("skidpad" in m for m in messages)
@@ -164,9 +173,12 @@ class _DivergingPlant(PlantBackend):
 
 
 def test_a_model_failure_is_reported_and_what_was_computed_still_written(vehicle, tmp_path):
-    report = run_event("brake", vehicle, quick=True, backend=_DivergingPlant(), out_dir=tmp_path)
+    backend = _DivergingPlant()
+    report = run_event("brake", vehicle, quick=True, backend=backend)
+    report.save(tmp_path / "brake")
     summary = json.loads((tmp_path / "brake" / "summary.json").read_text())
     assert summary["passed"] is False and "diverged" in summary["reason"]
-    assert summary["model_errors"] == [report.runs[0].error]
+    assert report.status is Status.ERROR and summary["status"] == "error"
+    assert summary["model_errors"] == [backend.outputs[0].error]
     assert (tmp_path / "brake" / "driver_trace.csv").exists()
     assert summary["all_locked"] is False  # the stop was never reached

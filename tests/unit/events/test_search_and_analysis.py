@@ -16,7 +16,7 @@ from fsae_mbs.events.analysis import (
     tilt_summary,
     understeer_gradient,
 )
-from fsae_mbs.events.definitions import Skidpad
+from fsae_mbs.events import Skidpad
 from fsae_mbs.events.search import SearchRun, limit_speed_search
 from fsae_mbs.units import G
 
