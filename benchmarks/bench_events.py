@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.events import EVENT_ORDER, run_event
+from fsae_mbs.events import NAMES, run_event
 
 CAR = Path(__file__).resolve().parents[1] / "vehicles" / "fsae_reference"
 
@@ -20,7 +20,7 @@ CAR = Path(__file__).resolve().parents[1] / "vehicles" / "fsae_reference"
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--events", nargs="*", default=list(EVENT_ORDER))
+    parser.add_argument("--events", nargs="*", default=list(NAMES))
     parser.add_argument("--out", default=None, help="keep the outputs here")
     args = parser.parse_args()
     vehicle = load_vehicle(CAR)
@@ -30,14 +30,15 @@ def main() -> None:
     for name in args.events:
         options = {"tau_s": tau_s} if name == "step-steer" else {}
         start = time.perf_counter()
-        report = run_event(name, vehicle, quick=args.quick, out_dir=out, **options)
+        report = run_event(name, vehicle, quick=args.quick, **options)
         wall = time.perf_counter() - start
+        report.save(out / name)
         summary = report.summary
         if name == "ackermann":
             tau_s = summary.get("tau_s")
         simulated = summary["simulated_time_s"]
         ratio = wall / simulated if simulated else float("nan")
-        verdict = "pass" if summary["passed"] else f"FAIL: {summary['reason']}"
+        verdict = "pass" if report.passed else f"{report.status.value.upper()}: {report.reason}"
         print(
             f"{name:<13}{summary['runs']:>5}{simulated:>9.2f}{wall:>9.1f}{ratio:>10.2f}  {verdict}"
         )

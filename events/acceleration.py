@@ -1,6 +1,6 @@
 """Acceleration event: 75 m from rest with automatic up-shifts.
 
-The procedure is methods.md section 2; the code is fsae_mbs.events. Usage:
+The procedure is docs/procedures.md, "Acceleration event"; the code is fsae_mbs.events. Usage:
     python events/acceleration.py [VEHICLE_DIR] [--setup FILE] [--out DIR] [--quick] [--json]
 """
 

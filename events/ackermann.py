@@ -1,6 +1,7 @@
 """Ackermann test: steering ratio tau_s on R = 50 m at 4 km/h.
 
-The procedure is methods.md section 2; the code is fsae_mbs.events. Usage:
+The procedure is docs/procedures.md, "Ackermann (steering ratio) test"; the code is
+fsae_mbs.events. Usage:
     python events/ackermann.py [VEHICLE_DIR] [--setup FILE] [--out DIR] [--quick] [--json]
 """
 

@@ -1,6 +1,6 @@
 """Brake test: launch, first gear to 65.7 km/h, full stop; wheel lock times.
 
-The procedure is methods.md section 2; the code is fsae_mbs.events. Usage:
+The procedure is docs/procedures.md, "Brake test"; the code is fsae_mbs.events. Usage:
     python events/brake.py [VEHICLE_DIR] [--setup FILE] [--out DIR] [--quick] [--json]
 """
 

@@ -1,6 +1,6 @@
 """Skidpad: limit entry speed, first-circle time, steady figures.
 
-The procedure is methods.md section 2; the code is fsae_mbs.events. Usage:
+The procedure is docs/procedures.md, "Skidpad"; the code is fsae_mbs.events. Usage:
     python events/skidpad.py [VEHICLE_DIR] [--setup FILE] [--out DIR] [--quick] [--json]
 """
 

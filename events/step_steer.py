@@ -1,6 +1,6 @@
 """Step-steer series at 50 km/h: understeer gradient K_us.
 
-The procedure is methods.md section 2; the code is fsae_mbs.events. Usage:
+The procedure is docs/procedures.md, "Step-steer series"; the code is fsae_mbs.events. Usage:
     python events/step_steer.py [VEHICLE_DIR] [--setup FILE] [--out DIR] [--quick] [--json]
 """
 

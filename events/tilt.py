@@ -1,6 +1,6 @@
 """Tilt-table test: normal forces against platform angle to 60 deg.
 
-The procedure is methods.md section 2; the code is fsae_mbs.events. Usage:
+The procedure is docs/procedures.md, "Tilt test"; the code is fsae_mbs.events. Usage:
     python events/tilt.py [VEHICLE_DIR] [--setup FILE] [--out DIR] [--quick] [--json]
 """
 

@@ -1,11 +1,11 @@
 """FSAE events on the full-vehicle multibody model (quick variants), checking physics.
 
-- tilt: the normal forces sum to m g cos(theta) (quasi-static platform; methods.md s. 2);
+- tilt: the normal forces sum to m g cos(theta) (quasi-static platform; docs/procedures.md);
 - brake: a higher front brake balance locks the front wheels earlier;
 - acceleration: the photocell time matches the driver's trace, up-shifts at the shift speed;
 - skidpad: lateral acceleration = v^2 / R of the driving line;
 - Ackermann: tau_s = l / R / steering-wheel angle agrees with the model's own road-wheel
-  angles (steer_fl/fr_deg channels) and car.md's "about 0.18";
+  angles (steer_fl/fr_deg channels) and the assumed ratio of about 0.18 (docs/reference_car.md);
 - step steer: K_us = slope - l g / v^2 of its own points.
 """
 
@@ -17,8 +17,7 @@ import pytest
 from support import REFERENCE_CAR, REPO
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.events import Skidpad, run_event
-from fsae_mbs.events.runners import run_skidpad
+from fsae_mbs.events import Skidpad, run_event, skidpad
 from fsae_mbs.units import KPH, G
 
 mbs = pytest.importorskip("fsae_mbs.mbs")
@@ -33,13 +32,14 @@ def vehicle():
 
 
 def test_tilt_normal_forces_sum_to_m_g_cos_theta(vehicle, tmp_path):
-    report = run_event("tilt", vehicle, quick=True, out_dir=tmp_path)
-    summary, run = report.summary, report.runs[0]
+    report = run_event("tilt", vehicle, quick=True)
+    report.save(tmp_path / "tilt")
+    summary, model = report.summary, report.channels["result"]
     weight = vehicle.mass.total_mass_kg * G
     assert summary["max_fz_sum_error_n"] < 0.01 * weight, summary
     assert summary["lowest_wheel"] in ("fl", "rl")  # left side uphill (positive tilt)
     assert (tmp_path / "tilt" / "normal_forces.png").exists()
-    fz = {code: run.channels[f"fz_{code}_n"] for code in ("fl", "rl", "fr", "rr")}
+    fz = {code: model[f"fz_{code}_n"] for code in ("fl", "rl", "fr", "rr")}
     end = -1
     assert fz["fl"][end] + fz["rl"][end] < fz["fr"][end] + fz["rr"][end]
 
@@ -58,7 +58,7 @@ def test_brake_more_front_balance_locks_the_fronts_earlier(vehicle):
 
 def test_acceleration_photocells_and_upshifts(vehicle):
     report = run_event("acceleration", vehicle)
-    summary, trace = report.summary, report.runs[0].trace
+    summary, trace = report.summary, report.channels["driver_trace"]
     assert summary["passed"], summary["reason"]
     start = np.interp(0.3, trace["distance_m"], trace["time_s"])
     finish = np.interp(75.0, trace["distance_m"], trace["time_s"])
@@ -71,7 +71,7 @@ def test_acceleration_photocells_and_upshifts(vehicle):
 def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle):
     # one run below the limit, no search
     procedure = dataclasses.replace(Skidpad().quick(), search_start_kph=36.0, search_max_runs=1)
-    report = run_skidpad(vehicle, procedure)
+    report = skidpad.run(vehicle, procedure)
     summary = report.summary
     assert summary["passed"], summary["reason"]
     speed = summary["speed_kph"] * KPH
@@ -83,7 +83,7 @@ def test_ackermann_steering_ratio(vehicle):
     summary = run_event("ackermann", vehicle, quick=True).summary
     assert summary["passed"], summary["reason"]
     assert summary["tau_s"] == pytest.approx(summary["tau_s_measured"], rel=0.03)
-    assert summary["tau_s"] == pytest.approx(0.18, rel=0.1)  # car.md: about 0.18
+    assert summary["tau_s"] == pytest.approx(0.18, rel=0.1)  # assumed steering: about 0.18
 
 
 def test_step_steer_k_us_is_its_slope_minus_l_g_over_v2(vehicle):
@@ -99,7 +99,9 @@ def test_step_steer_k_us_is_its_slope_minus_l_g_over_v2(vehicle):
 
 @pytest.mark.slow
 def test_skidpad_limit_search_full(vehicle, tmp_path):
-    summary = run_event("skidpad", vehicle, out_dir=tmp_path).summary
+    report = run_event("skidpad", vehicle)
+    report.save(tmp_path / "skidpad")
+    summary = report.summary
     assert summary["passed"], summary["reason"]
     assert summary["lat_acc_g"] == pytest.approx(summary["v2_over_r_g"], rel=0.03)
     assert (tmp_path / "skidpad" / "summary.json").exists()

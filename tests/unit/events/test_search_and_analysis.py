@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fsae_mbs.events import Skidpad
 from fsae_mbs.events.analysis import (
     SteadyPoint,
     crossing_times,
@@ -16,7 +17,6 @@ from fsae_mbs.events.analysis import (
     tilt_summary,
     understeer_gradient,
 )
-from fsae_mbs.events import Skidpad
 from fsae_mbs.events.search import SearchRun, limit_speed_search
 from fsae_mbs.units import G
 
