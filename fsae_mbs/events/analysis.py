@@ -162,7 +162,8 @@ class SteadyPoint:
 
 def understeer_gradient(points: Sequence[SteadyPoint], wheelbase_m: float,
                         linear_tolerance: float = 0.10, min_points: int = 3) -> dict:  # fmt: skip
-    """Understeer gradient of a constant-speed step-steer series (methods.md section 2).
+    """Understeer gradient of a constant-speed step-steer series (docs/procedures.md,
+    Step-steer series).
 
     delta_p = l / R + K_us a_y / g at constant speed, with R = v^2 / a_y, so
     K_us = d(delta_p) / d(a_y / g) - l g / v^2. The slope is the least-squares line

@@ -16,11 +16,12 @@ from fsae_mbs.events.registry import EVENTS, NAMES
 
 def register(subparsers) -> None:
     """Add the ``event`` and ``events`` subcommands."""
-    listing = "; ".join(f"{entry.name}: {entry.title}" for entry in EVENTS)
+    listing = "\n".join(f"  {entry.name:<14}{entry.title}" for entry in EVENTS)
     one = subparsers.add_parser(
         "event", help="run one FSAE test on the full-vehicle model",
-        description="Run one FSAE test (docs/procedures.md) on the full-vehicle model; "
-        f"writes summary.json, channels and plots under OUT/NAME. Tests: {listing}.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Run one FSAE test (docs/procedures.md) on the full-vehicle model;\n"
+        f"writes summary.json, channels and plots under OUT/NAME.\n\ntests:\n{listing}",
     )  # fmt: skip
     one.add_argument("name", metavar="NAME", choices=NAMES, help=", ".join(NAMES))
     common_options(one)

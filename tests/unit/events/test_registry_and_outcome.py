@@ -4,6 +4,7 @@ and every entry's module holds the event's parts); an event's Outcome survives p
 
 import json
 import pickle
+import re
 import sys
 from pathlib import Path
 
@@ -36,7 +37,7 @@ def test_cli_choices_are_the_registry_names_in_run_order():
 
 def test_event_help_cites_the_repository_docs_only():
     text = _subcommand("event").format_help()
-    assert "methods.md" not in text and "docs/procedures.md" in text
+    assert set(re.findall(r"[\w./]*\.md", text)) == {"docs/procedures.md"}
 
 
 def test_every_entry_names_a_module_with_the_events_parts():
