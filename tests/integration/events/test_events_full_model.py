@@ -17,8 +17,7 @@ import pytest
 from support import REFERENCE_CAR, REPO
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.events import Skidpad, run_event
-from fsae_mbs.events.runners import run_skidpad
+from fsae_mbs.events import Skidpad, run_event, skidpad
 from fsae_mbs.units import KPH, G
 
 mbs = pytest.importorskip("fsae_mbs.mbs")
@@ -33,13 +32,14 @@ def vehicle():
 
 
 def test_tilt_normal_forces_sum_to_m_g_cos_theta(vehicle, tmp_path):
-    report = run_event("tilt", vehicle, quick=True, out_dir=tmp_path)
-    summary, run = report.summary, report.runs[0]
+    report = run_event("tilt", vehicle, quick=True)
+    report.save(tmp_path / "tilt")
+    summary, model = report.summary, report.channels["result"]
     weight = vehicle.mass.total_mass_kg * G
     assert summary["max_fz_sum_error_n"] < 0.01 * weight, summary
     assert summary["lowest_wheel"] in ("fl", "rl")  # left side uphill (positive tilt)
     assert (tmp_path / "tilt" / "normal_forces.png").exists()
-    fz = {code: run.channels[f"fz_{code}_n"] for code in ("fl", "rl", "fr", "rr")}
+    fz = {code: model[f"fz_{code}_n"] for code in ("fl", "rl", "fr", "rr")}
     end = -1
     assert fz["fl"][end] + fz["rl"][end] < fz["fr"][end] + fz["rr"][end]
 
@@ -58,7 +58,7 @@ def test_brake_more_front_balance_locks_the_fronts_earlier(vehicle):
 
 def test_acceleration_photocells_and_upshifts(vehicle):
     report = run_event("acceleration", vehicle)
-    summary, trace = report.summary, report.runs[0].trace
+    summary, trace = report.summary, report.channels["driver_trace"]
     assert summary["passed"], summary["reason"]
     start = np.interp(0.3, trace["distance_m"], trace["time_s"])
     finish = np.interp(75.0, trace["distance_m"], trace["time_s"])
@@ -71,7 +71,7 @@ def test_acceleration_photocells_and_upshifts(vehicle):
 def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle):
     # one run below the limit, no search
     procedure = dataclasses.replace(Skidpad().quick(), search_start_kph=36.0, search_max_runs=1)
-    report = run_skidpad(vehicle, procedure)
+    report = skidpad.run(vehicle, procedure)
     summary = report.summary
     assert summary["passed"], summary["reason"]
     speed = summary["speed_kph"] * KPH
@@ -99,7 +99,9 @@ def test_step_steer_k_us_is_its_slope_minus_l_g_over_v2(vehicle):
 
 @pytest.mark.slow
 def test_skidpad_limit_search_full(vehicle, tmp_path):
-    summary = run_event("skidpad", vehicle, out_dir=tmp_path).summary
+    report = run_event("skidpad", vehicle)
+    report.save(tmp_path / "skidpad")
+    summary = report.summary
     assert summary["passed"], summary["reason"]
     assert summary["lat_acc_g"] == pytest.approx(summary["v2_over_r_g"], rel=0.03)
     assert (tmp_path / "skidpad" / "summary.json").exists()

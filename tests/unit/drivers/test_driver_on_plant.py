@@ -30,7 +30,7 @@ from fsae_mbs.drivers import (
     WheelLiftAbort,
     time_over,
 )
-from fsae_mbs.events.definitions import BrakeTest, Skidpad
+from fsae_mbs.events import BrakeTest, Skidpad
 from fsae_mbs.units import KPH
 
 RADIUS = Skidpad().radius_m  # skidpad line (docs/procedures.md): 15.25 / 2 + 3.0 / 2 = 9.125

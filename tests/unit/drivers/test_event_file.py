@@ -10,7 +10,7 @@ from plant import Plant, simulate
 from fsae_mbs.drivers import MiniEventDriver
 from fsae_mbs.drivers.event_file import load_event
 from fsae_mbs.errors import InputError
-from fsae_mbs.events.definitions import BrakeTest
+from fsae_mbs.events import BrakeTest
 
 DATA = Path(__file__).parent / "data"
 VEHICLE = SimpleNamespace(powertrain=SimpleNamespace(launch_speed_rpm=6450.0))
