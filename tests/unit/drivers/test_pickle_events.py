@@ -14,7 +14,14 @@ from plant import Plant, simulate
 
 from fsae_mbs.drivers import MiniEventDriver, Road
 from fsae_mbs.drivers.event_file import load_event
-from fsae_mbs.events.definitions import PROCEDURES, Skidpad
+from fsae_mbs.events import (
+    AccelerationEvent,
+    AckermannTest,
+    BrakeTest,
+    Skidpad,
+    StepSteerSeries,
+    TiltTest,
+)
 from fsae_mbs.result import data_hash
 
 DATA = Path(__file__).parent / "data"
@@ -25,7 +32,10 @@ def _round_trip(value):
 
 
 def _events(vehicle):
-    for name, procedure in PROCEDURES.items():
+    procedures = (TiltTest(), BrakeTest(), AccelerationEvent(), Skidpad(), AckermannTest(),
+                  StepSteerSeries())  # fmt: skip
+    for procedure in procedures:
+        name = type(procedure).__name__
         if isinstance(procedure, Skidpad):
             yield name, procedure.event(vehicle, 12.0)  # entry speed, m/s
         else:
@@ -42,7 +52,7 @@ def test_every_event_round_trips_equal_with_the_same_hash(reference_vehicle):
 
 
 def test_an_unpickled_event_plays_like_the_original(reference_vehicle):
-    event = PROCEDURES["brake"].event(reference_vehicle)
+    event = BrakeTest().event(reference_vehicle)
     logs = []
     for played in (event, _round_trip(event)):
         driver = MiniEventDriver(played)
