@@ -284,14 +284,13 @@ def _read_mass(table: _Table, rotation: np.ndarray) -> MassProperties:
 def _read_axle(table: _Table, axle: str, hardpoints: dict[str, Hardpoint]) -> AxleSuspension:
     table.known(
         "steered", "arb_diameter_mm", "arb_length_mm", "arb_shear_modulus_gpa",
-        "arb_rocker_lever_baseline_m", "bump_stop_clearance_mm", "bump_stop_rate_n_per_m",
+        "bump_stop_clearance_mm", "bump_stop_rate_n_per_m",
         "rebound_stop_clearance_mm", "rebound_stop_rate_n_per_m", "heave_spring_rate_n_per_m",
     )  # fmt: skip
     arb = AntiRollBar(
         diameter_m=table.positive("arb_diameter_mm") * MM,
         length_m=table.positive("arb_length_mm") * MM,
         shear_modulus_pa=table.positive("arb_shear_modulus_gpa") * 1e9,
-        rocker_lever_baseline_m=table.positive("arb_rocker_lever_baseline_m"),
     )
     stops = EndStops(
         table.positive("bump_stop_clearance_mm") * MM,

@@ -19,14 +19,17 @@ Topology of a corner, as read from the hardpoint tables:
   ``prod_inboard``, ``damper_outboard`` and ``arb_droplink``. The push rod
   ``prod_outboard`` -> ``prod_inboard`` (constant length) sets its angle; the coil-over runs
   ``damper_outboard`` -> ``damper_inboard`` (chassis).
-- Anti-roll bar: a torsion bar along ``arb_bend`` -> ``arb_center`` with a lever at
-  ``arb_bend``; droplinks run from the rockers' ``arb_droplink`` pick-ups to the lever.
-  The tables give no lever-end points, so the lever is taken as a copy of each rocker's
-  tabulated pick-up arm about the bar axis (droplink, rocker and lever then form a
-  parallelogram at the baseline: the lever turns one-to-one with the rocker); the bar
-  twists by the mean of the two lever angles and is free in heave. The set-up's anti-roll
-  rocker height ``h`` moves the pick-up along its radial line to ``h / h_baseline`` times
-  its tabulated radius, so a longer lever twists the bar more (stiffer).
+- Anti-roll bar: a torsion bar along ``arb_bend`` -> ``arb_center``, fixed to the chassis
+  at ``arb_center``, with a lever at ``arb_bend`` whose length is the set-up's anti-roll
+  rocker height ``h``; droplinks run from the rockers' ``arb_droplink`` pick-ups (at their
+  tabulated radius ``r`` from the rocker axis) towards the lever. The lever points the way
+  the pick-up arm does, so it turns ``r / h`` times the rocker angle and the bar's rate at
+  each rocker falls as ``(r / h)^2``: a longer lever is softer. The two droplinks meet the
+  lever tip through a balance beam pivoted there (docs/model.md): in roll both push the
+  beam the same way and the lever turns by the mean of the two sides; in heave they push
+  it oppositely, the beam turns about its pivot and the bar does not twist. Each side is
+  solved with its own droplink to a copy of the lever; the bar twist is the mean of the
+  two lever angles.
 - Static alignment: camber by a shim at the upper ball joint, toe by the tie-rod length
   (:func:`design_geometry`); the push rod is reset so the rocker keeps its design angle.
 

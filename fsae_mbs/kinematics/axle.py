@@ -10,8 +10,8 @@ tyre deflection in the kinematic sweep). Roll stiffness is that of the suspensio
 the elastic energy at design without the preload term; the tyres' series compliance is
 in :mod:`fsae_mbs.kinematics.elastic`.
 
-Anti-roll bar: its twist is the mean of the two levers' angles about the bar axis (the
-lever is free in heave, see :mod:`fsae_mbs.kinematics`), so the bar's roll stiffness is
+Anti-roll bar: its twist is the mean of the two levers' angles about the bar axis (a
+balance beam at the lever tip leaves heave free, see :mod:`fsae_mbs.kinematics`), so the bar's roll stiffness is
 ``k_bar (d twist / d phi)^2`` with ``k_bar = AntiRollBar.torsional_rate_nm_per_rad``.
 """
 

@@ -56,9 +56,9 @@ class CornerGeometry:
         ``"front"``/``"rear"``, ``"left"``/``"right"``.
     points : Mapping[str, ndarray]
         (A read-only dict.) Every hardpoint of the axle's table for this side (single
-        points as tabulated), chassis frame, m; upright points after alignment,
-        ``arb_droplink`` moved by the anti-roll rocker height; plus ``arb_lever_end``, the
-        droplink's end on the bar lever.
+        points as tabulated), chassis frame, m; upright points after alignment; plus
+        ``arb_lever_end``, the droplink's end on the bar lever, the anti-roll rocker
+        height from ``arb_bend``.
     spin_axis : ndarray, shape (3,)
         Unit wheel spin axis, pointing to +y (left) on both sides.
     link_lengths : Mapping[str, float]
@@ -153,7 +153,7 @@ def design_geometry(vehicle, axle: str, side: str) -> CornerGeometry:
     spin = pose.R[0] @ np.array([0.0, 1.0, 0.0])
     lengths["tierod"] += dl
     lengths["pushrod"] = float(np.linalg.norm(points["prod_outboard"] - points["prod_inboard"]))
-    _place_arb_pickup(points, suspension.arb, settings.arb_rocker_lever_m)
+    _place_arb_lever(points, settings.arb_rocker_lever_m)
     lengths["droplink"] = float(np.linalg.norm(points["arb_droplink"] - points["arb_lever_end"]))
     radius = float(points["wheel_center"][2] / np.sqrt(1.0 - spin[2] ** 2))
     for value in points.values():
@@ -219,24 +219,21 @@ def _align(raw, lengths, sign, camber_target, toe_target):
     )
 
 
-def _place_arb_pickup(points: dict, arb, lever_m: float) -> None:
-    """Move the droplink pick-up on the rocker and place the bar lever's end.
+def _place_arb_lever(points: dict, lever_m: float) -> None:
+    """Place the end of the bar's lever; the droplink pick-up stays where tabulated.
 
-    The pick-up moves along its radial line from the rocker axis to
-    ``lever_m / arb.rocker_lever_baseline_m`` times its tabulated radius. The bar lever
-    at ``arb_bend`` is taken as a copy of the rocker's tabulated pick-up arm (same radius
-    and direction about the bar axis), so at the baseline the droplink, rocker and lever
-    form a parallelogram: the lever turns with the rocker one-to-one.
+    The set-up's anti-roll rocker height ``lever_m`` is the length of the bar's lever arm.
+    The lever at ``arb_bend`` points the way the rocker's pick-up arm points (its radial
+    direction about the bar axis), so for a pick-up at radius ``r`` from the rocker axis
+    the lever turns ``r / lever_m`` times the rocker angle (exact to first order when the
+    two axes are parallel, as they are here): a longer lever twists the bar less (softer).
     """
     rocker_point, rocker_direction = rocker_axis(points)
     bar_point, bar_direction = bar_axis(points)
     r = points["arb_droplink"] - rocker_point
-    r_axial = (r @ rocker_direction) * rocker_direction
-    r_radial = r - r_axial
-    scale = lever_m / arb.rocker_lever_baseline_m
-    points["arb_droplink"] = rocker_point + r_axial + scale * r_radial
+    r_radial = r - (r @ rocker_direction) * rocker_direction
     lever = r_radial - (r_radial @ bar_direction) * bar_direction
-    points["arb_lever_end"] = bar_point + lever
+    points["arb_lever_end"] = bar_point + lever_m * _unit(lever)
 
 
 def rocker_axis(points: Mapping[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:

@@ -14,7 +14,8 @@ Topology (one suspension degree of freedom per corner plus wheel spin, as method
   the segment of the four-slope damper and the end stops it is on (exact piecewise-linear,
   implicit within a step);
 - anti-roll bar: a torsional spring on the sum of the two rockers' rotations (the roll
-  component; heave is free) of rate ``K_bar (h/h0)^2 / 4`` (see :func:`arb_coupling_rate`);
+  component; heave is free) of rate ``K_bar (r/h)^2 / 4``, r the droplink pick-up radius
+  on the rocker and h the bar's lever length (see :func:`arb_coupling_rate`);
   optional heave spring between the two rockers' coil-over pick-ups;
 - wheels: each upright carries its wheel's mass and inertia; the wheel's spin relative
   to the upright is a rotational coordinate (the four spins, the differential carrier and
@@ -137,22 +138,28 @@ class Model:
     preloads_n: list = field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0])
 
 
-def arb_coupling_rate(vehicle, axle: str) -> float:
+def arb_coupling_rate(vehicle, axle: str, lever_ratio: float | None = None) -> float:
     """Rate of the anti-roll coupling on the sum of the rocker rotations, N m/rad.
 
-    Reading of the topology (car.md, as the kinematics package): one lever on the torsion
-    bar at ``arb_bend``, linked to both rockers by droplinks; at the baseline anti-roll
-    rocker height h0 the droplink, rocker pick-up arm and bar lever form a parallelogram,
-    so in roll (both rockers turning alike about their mirrored axes) the lever turns with
-    each rocker one-to-one; a setting h moves the pick-up radially to h/h0 of its radius,
-    so the lever turns h/h0 times the rocker angle. The bar twist is the roll component
-    ``Phi = (h/h0) (theta_l + theta_r) / 2``; in heave the rockers turn oppositely and the
-    bar does not twist. Energy ``K Phi^2 / 2 = k (theta_l + theta_r)^2 / 2`` with
-    ``k = K (h/h0)^2 / 4``, ``K = G pi d^4 / (32 L)``.
+    The bar (torsional rate ``K = G pi d^4 / (32 L)``) is fixed to the chassis at
+    ``arb_center`` and carries a lever of length h (the set-up's anti-roll rocker height)
+    at ``arb_bend``; each rocker's droplink turns it ``rho = r / h`` times the rocker angle
+    (r the pick-up radius, :func:`fsae_mbs.mbs.geometry.arb_lever_ratio`). The droplinks
+    meet the lever tip through a balance beam, so the bar twists by the roll component
+    ``Phi = rho (theta_l + theta_r) / 2`` (rocker angles about mirrored axes) and heave is
+    free. Energy ``K Phi^2 / 2 = k (theta_l + theta_r)^2 / 2`` with ``k = K rho^2 / 4``: a
+    longer lever is softer, as h^-2.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    axle : str
+    lever_ratio : float, optional
+        rho; default computed from the axle's left corner at design.
     """
-    arb = vehicle.axle(axle).arb
-    ratio = vehicle.setup.axle(axle).arb_rocker_lever_m / arb.rocker_lever_baseline_m
-    return arb.torsional_rate_nm_per_rad * ratio**2 / 4.0
+    if lever_ratio is None:
+        lever_ratio = geometry.corner(vehicle, axle, "left").arb_lever_ratio
+    return vehicle.axle(axle).arb.torsional_rate_nm_per_rad * lever_ratio**2 / 4.0
 
 
 def build_model(
@@ -498,7 +505,8 @@ class _Builder:
         """Torsional coupling of the sum of the two rockers' rotations (roll only)."""
         model, mbs = self.model, self.mbs
         left, right = (item for item in model.corners if item.corner.axle == axle)
-        rate = arb_coupling_rate(model.vehicle, axle)
+        ratio = 0.5 * (left.corner.arb_lever_ratio + right.corner.arb_lever_ratio)
+        rate = arb_coupling_rate(model.vehicle, axle, ratio)
         chassis = model.masses.chassis
         markers = []
         for item, sense in ((left, 1.0), (right, -1.0)):
@@ -520,7 +528,7 @@ class _Builder:
             "rate": rate,
             "markers": markers,
             "bar_rate": model.vehicle.axle(axle).arb.torsional_rate_nm_per_rad,
-            "lever_ratio": left.corner.arb_lever_ratio,
+            "lever_ratio": ratio,
         }
 
     def build_heave_spring(self, axle: str) -> None:

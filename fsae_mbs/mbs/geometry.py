@@ -73,7 +73,8 @@ class Corner:
     damper_length_m : float
         Coil-over length at design, m.
     arb_lever_ratio : float
-        Anti-roll bar lever rotation per rocker rotation (setting / baseline).
+        Anti-roll bar lever rotation per rocker rotation at design, about
+        (pick-up radius / lever length) (see :func:`arb_lever_ratio`).
     steered : bool
     """
 
@@ -162,7 +163,7 @@ def corner(vehicle, axle: str, side: str) -> Corner:
         if length < MIN_LINK_LENGTH_M:
             raise AssemblyError(f"{axle} {side} corner: {what} has zero length")
     axis = _unit(points["BC_center"] - points["BC_axis"], f"{axle} {side} rocker axis")
-    ratio = vehicle.setup.axle(axle).arb_rocker_lever_m / suspension.arb.rocker_lever_baseline_m
+    ratio = arb_lever_ratio(points, vehicle.setup.axle(axle).arb_rocker_lever_m)
     return Corner(
         axle=axle,
         side=side,
@@ -177,6 +178,33 @@ def corner(vehicle, axle: str, side: str) -> Corner:
         arb_lever_ratio=ratio,
         steered=suspension.steered,
     )
+
+
+def arb_lever_ratio(points: dict, lever_m: float) -> float:
+    """Anti-roll lever rotation per rocker rotation at design, rad/rad.
+
+    The droplink from the rocker pick-up P (``arb_droplink``) to the lever end L keeps its
+    length, so ``d . (a_r x (P - A)) dtheta = d . (a_b x (L - B)) dlambda`` with
+    ``d = P - L``, the rocker axis ``a_r`` through A (BC_axis) and the bar axis ``a_b``
+    through B (``arb_bend``). The lever end is ``arb_lever_end`` where the kinematics placed
+    it, else ``lever_m`` from B along the pick-up arm's radial direction. For parallel axes
+    the ratio is (pick-up radius / lever length).
+    """
+    a = points["BC_axis"]
+    a_r = _unit(points["BC_center"] - a, "rocker axis")
+    b = points["arb_bend"]
+    a_b = _unit(points["arb_center"] - b, "anti-roll bar axis")
+    pickup = points["arb_droplink"]
+    end = points.get("arb_lever_end")
+    if end is None:
+        radial = pickup - a - ((pickup - a) @ a_r) * a_r
+        radial = radial - (radial @ a_b) * a_b
+        end = b + lever_m * _unit(radial, "anti-roll pick-up arm")
+    drop = pickup - end
+    lever_motion = float(drop @ np.cross(a_b, end - b))
+    if abs(lever_motion) < MIN_LINK_LENGTH_M**2:
+        raise AssemblyError("anti-roll droplink is in line with its lever: the bar cannot turn")
+    return abs(float(drop @ np.cross(a_r, pickup - a)) / lever_motion)
 
 
 #: Point pairs that must not coincide: links, pivot axes.

@@ -583,7 +583,7 @@ class ModelRuntime:
                 brake, drive,
             ]  # fmt: skip
         twists = []
-        for axle in AXLE_NAMES:  # bar twist (h/h0)(theta_l + theta_r)/2 and its torque
+        for axle in AXLE_NAMES:  # bar twist (r/h)(theta_l + theta_r)/2 and its torque
             arb = model.arb[axle]
             rocker_sum = -mbs.GetObjectOutput(arb["object"], OV.Displacement)
             twists.append(0.5 * arb["lever_ratio"] * rocker_sum)

@@ -57,7 +57,8 @@ class AxleSetup:
     static_toe_rad : float
         Static toe of each wheel, rad (positive: toe-in).
     arb_rocker_lever_m : float
-        Lever arm of the anti-roll droplink pick-up on the rocker, m.
+        Anti-roll rocker height: length of the anti-roll bar's lever arm, m (longer is
+        softer: the bar's rate at the rockers falls as its inverse square).
     spring_rate_n_per_m : float
         Coil spring rate, N/m.
     damper_clicks : DamperClicks

@@ -144,20 +144,21 @@ class DamperCurves:
 class AntiRollBar:
     """Solid torsion bar with a lever at ``arb_bend`` and droplinks to the rockers.
 
+    The lever's length is the set-up's anti-roll rocker height
+    (``AxleSettings.arb_rocker_lever_m``); the bar's rate at the rockers is
+    ``torsional_rate (r / h)^2`` for a droplink pick-up at radius r on the rocker.
+
     Attributes
     ----------
     diameter_m, length_m : float
         Bar diameter and active length, m.
     shear_modulus_pa : float
         Shear modulus of the bar material, Pa.
-    rocker_lever_baseline_m : float
-        Rocker lever arm at which the tabulated ``arb_droplink`` point stands, m.
     """
 
     diameter_m: float
     length_m: float
     shear_modulus_pa: float
-    rocker_lever_baseline_m: float
 
     @property
     def torsional_rate_nm_per_rad(self) -> float:

@@ -1,7 +1,7 @@
 """Anti-roll bar lever, heave spring and differential type act as their physics says.
 
-References: car.md (a longer anti-roll rocker lever stiffens the anti-roll system; the bar
-rate G pi d^4 / 32 L); a third spring between the rockers stiffens heave only; a spool
+References: car.md (the anti-roll rocker height is the bar's lever length, a longer one is
+softer, rate (pick-up radius / h)^2; the bar rate G pi d^4 / 32 L); a third spring between the rockers stiffens heave only; a spool
 turns both rear wheels alike; a limited-slip unit's packs, while slipping, make the wheel
 torques differ by twice its locking torque.
 """
@@ -27,16 +27,18 @@ def test_arb_rate_follows_bar_and_lever(reference_vehicle):
     bar = reference_vehicle.front.arb.torsional_rate_nm_per_rad
     assert bar == pytest.approx(80e9 * np.pi * 0.008**4 / (32 * 0.200))  # car.md
     base = arb_coupling_rate(reference_vehicle, "front")
+    # pick-up radius 55.0 mm (front table) over the 50 mm baseline lever
+    assert base == pytest.approx(bar * (0.0550 / 0.050) ** 2 / 4.0, rel=2e-3)
     longer = reference_vehicle.with_setup(
         reference_vehicle.setup.with_values({"front.arb_rocker_lever_m": 0.075})
     )
-    assert arb_coupling_rate(longer, "front") == pytest.approx(base * 1.5**2)
+    assert arb_coupling_rate(longer, "front") == pytest.approx(base / 1.5**2, rel=1e-6)
 
 
-def test_longer_arb_lever_reduces_roll(reference_vehicle, speed_hold):
+def test_shorter_arb_lever_reduces_roll(reference_vehicle, speed_hold):
     stiff = reference_vehicle.with_setup(
         reference_vehicle.setup.with_values(
-            {"front.arb_rocker_lever_m": 0.10, "rear.arb_rocker_lever_m": 0.10}
+            {"front.arb_rocker_lever_m": 0.025, "rear.arb_rocker_lever_m": 0.025}
         )
     )
     soft_roll = np.mean(_turn(reference_vehicle, speed_hold).window(3.0, 4.0)["chassis_roll_deg"])

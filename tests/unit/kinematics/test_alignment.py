@@ -91,11 +91,13 @@ def test_link_lengths_reported(reference_vehicle):
     )
 
 
-def test_arb_pickup_moves_along_its_radius(reference_vehicle):
-    """Anti-roll rocker height h puts the pick-up at h / 0.050 of its tabulated radius."""
+def test_arb_lever_length_is_the_rocker_height_and_the_pickup_stays(reference_vehicle):
+    """car.md: the anti-roll rocker height h is the length of the bar's lever arm; the
+    droplink pick-up on the rocker stays at its tabulated point."""
     table = reference_vehicle.front.points("right")
-    axis_point = table["BC_axis"]
-    direction = (table["BC_center"] - axis_point) / np.linalg.norm(table["BC_center"] - axis_point)
+    axis_point = table["arb_bend"]
+    direction = table["arb_center"] - axis_point
+    direction = direction / np.linalg.norm(direction)
 
     def radius(point):
         r = point - axis_point
@@ -103,8 +105,9 @@ def test_arb_pickup_moves_along_its_radius(reference_vehicle):
 
     for lever in (0.03, 0.05, 0.08):
         vehicle = _with_alignment(reference_vehicle, "front", 0.0, 0.0, lever)
-        moved = design_geometry(vehicle, "front", "right").points["arb_droplink"]
-        assert radius(moved) == pytest.approx(radius(table["arb_droplink"]) * lever / 0.05)
+        points = design_geometry(vehicle, "front", "right").points
+        assert radius(points["arb_lever_end"]) == pytest.approx(lever, rel=1e-12)
+        np.testing.assert_array_equal(points["arb_droplink"], table["arb_droplink"])
 
 
 def test_upright_points_after_alignment_are_a_rigid_motion(reference_vehicle):

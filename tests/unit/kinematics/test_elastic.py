@@ -90,7 +90,9 @@ def test_small_roll_matches_series_roll_stiffness(reference_vehicle, axle):
     k_susp = roll_stiffness(vehicle, axle)["total"] + 2.0 * preload * dmr_dz * travel_per_roll**2
     k_tyre = tyre_model(vehicle).vertical_stiffness(vehicle.setup.axle(axle).tyre_pressure_pa)
     k_series = 1.0 / (1.0 / k_susp + 1.0 / (0.5 * k_tyre * track**2))
-    assert roll == pytest.approx(moment / k_series, rel=0.01)
+    # 1.5 %: with its soft bar (20 mm pick-up radius) the rear rolls 3 mrad here, and what
+    # this linear sum of rates leaves out is then about 1 % of the roll
+    assert roll == pytest.approx(moment / k_series, rel=0.015)
 
 
 def test_vectorised_and_scalar_agree(reference_vehicle):

@@ -191,28 +191,65 @@ def test_roll_travel_and_spring_roll_stiffness(reference_vehicle, axle):
     assert springs == pytest.approx(0.5 * wheel_rate * track**2, rel=0.03)
 
 
-@pytest.mark.parametrize("axle", ["front", "rear"])
-def test_bar_twists_with_the_rocker_one_to_one_at_baseline(reference_vehicle, axle):
-    """The lever copies the rocker arm (parallelogram): in roll the bar twists by the
-    rocker angle, i.e. d twist/d phi = d rocker/d travel x d travel/d phi."""
-    rates = roll_rates(reference_vehicle, axle)
-    corner = CornerKinematics(reference_vehicle, axle, "right")
+def _pickup_radius_m(vehicle, axle: str) -> float:
+    """Distance of the tabulated droplink pick-up from the rocker axis, m."""
+    table = vehicle.axle(axle).points("right")
+    axis = table["BC_center"] - table["BC_axis"]
+    axis = axis / np.linalg.norm(axis)
+    r = table["arb_droplink"] - table["BC_axis"]
+    return float(np.linalg.norm(r - (r @ axis) * axis))
+
+
+def _rocker_per_roll(vehicle, axle: str) -> float:
+    """Rocker rotation per rad of chassis roll at design (kinematic sweeps), rad/rad."""
+    corner = CornerKinematics(vehicle, axle, "right")
     h = 1e-5
     sweep = corner.sweep_bump(np.array([-h, h]))
     rocker_per_travel = np.radians(np.diff(sweep["rocker_angle_deg"])[0]) / (2.0 * h)
-    roll = sweep_roll(reference_vehicle, axle, np.array([-1e-4, 1e-4]))
+    roll = sweep_roll(vehicle, axle, np.array([-1e-4, 1e-4]))
     travel_per_roll = np.diff(roll["right"]["travel_mm"])[0] * 1e-3 / 2e-4
-    assert abs(rates["arb_twist"]) == pytest.approx(
-        abs(rocker_per_travel * travel_per_roll), rel=0.02
-    )
+    return float(rocker_per_travel * travel_per_roll)
 
 
-def test_longer_arb_rocker_lever_stiffens_roughly_with_its_square(reference_vehicle):
-    base = roll_stiffness(reference_vehicle, "front")["arb"]
-    setup = reference_vehicle.setup.with_values({"front.arb_rocker_lever_m": 0.075})
-    longer = roll_stiffness(reference_vehicle.with_setup(setup), "front")["arb"]
-    assert longer / base == pytest.approx(1.5**2, rel=0.10)
-    assert longer > base
+@pytest.mark.parametrize("axle", ["front", "rear"])
+@pytest.mark.parametrize("lever_m", [0.035, 0.050, 0.065])
+def test_bar_twists_by_pickup_radius_over_lever_length(reference_vehicle, axle, lever_m):
+    """car.md: the lever of length h turns (pick-up radius / h) times the rocker angle, so
+    d twist/d phi = (r / h) x d rocker/d phi."""
+    setup = reference_vehicle.setup.with_values({f"{axle}.arb_rocker_lever_m": lever_m})
+    vehicle = reference_vehicle.with_setup(setup)
+    rates = roll_rates(vehicle, axle)
+    expected = _pickup_radius_m(vehicle, axle) / lever_m * _rocker_per_roll(vehicle, axle)
+    assert abs(rates["arb_twist"]) == pytest.approx(abs(expected), rel=0.01)
+
+
+@pytest.mark.parametrize("axle", ["front", "rear"])
+def test_longer_arb_lever_softens_the_bar_as_its_inverse_square(reference_vehicle, axle):
+    """car.md: a larger anti-roll rocker height is a softer system, rate ~ h^-2."""
+    stiffness = {}
+    for lever in (0.035, 0.050, 0.065):
+        setup = reference_vehicle.setup.with_values({f"{axle}.arb_rocker_lever_m": lever})
+        stiffness[lever] = roll_stiffness(reference_vehicle.with_setup(setup), axle)["arb"]
+    assert stiffness[0.035] > stiffness[0.050] > stiffness[0.065]
+    for lever in (0.035, 0.065):
+        assert stiffness[lever] / stiffness[0.050] == pytest.approx((0.050 / lever) ** 2, rel=0.01)
+
+
+def test_front_and_rear_bars_differ_as_their_pickup_radii_and_lengths(reference_vehicle):
+    """Same lever length both ends: the wheel-level bar stiffness ratio is
+    (K_f r_f^2 rho_f^2) / (K_r r_r^2 rho_r^2), K = G pi d^4 / 32 L (200 / 130 mm bars),
+    r the tabulated pick-up radii (55.0 / 20.0 mm), rho the rocker rotation per roll."""
+    assert _pickup_radius_m(reference_vehicle, "front") == pytest.approx(0.0550, abs=1e-4)
+    assert _pickup_radius_m(reference_vehicle, "rear") == pytest.approx(0.0200, abs=1e-4)
+    bar = {}
+    for axle in ("front", "rear"):
+        k = reference_vehicle.axle(axle).arb.torsional_rate_nm_per_rad
+        r = _pickup_radius_m(reference_vehicle, axle)
+        bar[axle] = k * (r * _rocker_per_roll(reference_vehicle, axle)) ** 2
+    front = roll_stiffness(reference_vehicle, "front")["arb"]
+    rear = roll_stiffness(reference_vehicle, "rear")["arb"]
+    assert front / rear == pytest.approx(bar["front"] / bar["rear"], rel=0.02)
+    assert front > 3.0 * rear  # the rear pick-up radius is far smaller
 
 
 def test_corner_roll_centre_matches_axle_roll_centre_at_design(reference_vehicle):

@@ -70,7 +70,9 @@ def test_circle_speed_equals_steady_state_limit(vehicle, models, radius, scheme)
     assert path_speed.mean() == pytest.approx(steady["speed_m_per_s"], rel=1e-5)
     # the lap is the path length over that speed
     path_length = 2 * np.pi * (radius - offset)
-    assert result.lap_time_s == pytest.approx(path_length / path_speed.mean(), rel=1e-6)
+    # 5e-6: the speed is one all round to 1e-5 (above); the Radau case with the corrected
+    # anti-roll law lands at 2.4e-6
+    assert result.lap_time_s == pytest.approx(path_length / path_speed.mean(), rel=5e-6)
 
 
 def test_left_and_right_circles_mirror(vehicle, models):
