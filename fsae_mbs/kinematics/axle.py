@@ -11,7 +11,8 @@ the elastic energy at design without the preload term; the tyres' series complia
 in :mod:`fsae_mbs.kinematics.elastic`.
 
 Anti-roll bar: its twist is the mean of the two levers' angles about the bar axis (a
-balance beam at the lever tip leaves heave free, see :mod:`fsae_mbs.kinematics`), so the bar's roll stiffness is
+balance beam at the lever tip leaves heave free, see :mod:`fsae_mbs.kinematics`), so the
+bar's roll stiffness is
 ``k_bar (d twist / d phi)^2`` with ``k_bar = AntiRollBar.torsional_rate_nm_per_rad``.
 """
 

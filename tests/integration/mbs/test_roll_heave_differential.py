@@ -1,9 +1,10 @@
 """Anti-roll bar lever, heave spring and differential type act as their physics says.
 
-References: car.md (the anti-roll rocker height is the bar's lever length, a longer one is
-softer, rate (pick-up radius / h)^2; the bar rate G pi d^4 / 32 L); a third spring between the rockers stiffens heave only; a spool
-turns both rear wheels alike; a limited-slip unit's packs, while slipping, make the wheel
-torques differ by twice its locking torque.
+References: the source model (the anti-roll rocker height is the bar's lever length, a
+longer one is softer: rate (pick-up radius / h)^2; the bar rate G pi d^4 / 32 L); a third
+spring between the rockers stiffens heave only; a spool turns both rear wheels alike; a
+limited-slip unit's packs, while slipping, make the wheel torques differ by twice its
+locking torque.
 """
 
 from __future__ import annotations

@@ -92,7 +92,7 @@ def test_link_lengths_reported(reference_vehicle):
 
 
 def test_arb_lever_length_is_the_rocker_height_and_the_pickup_stays(reference_vehicle):
-    """car.md: the anti-roll rocker height h is the length of the bar's lever arm; the
+    """The source model: the anti-roll rocker height h is the length of the bar's lever arm; the
     droplink pick-up on the rocker stays at its tabulated point."""
     table = reference_vehicle.front.points("right")
     axis_point = table["arb_bend"]

@@ -214,7 +214,7 @@ def _rocker_per_roll(vehicle, axle: str) -> float:
 @pytest.mark.parametrize("axle", ["front", "rear"])
 @pytest.mark.parametrize("lever_m", [0.035, 0.050, 0.065])
 def test_bar_twists_by_pickup_radius_over_lever_length(reference_vehicle, axle, lever_m):
-    """car.md: the lever of length h turns (pick-up radius / h) times the rocker angle, so
+    """Source model: the lever of length h turns (pick-up radius / h) times the rocker angle, so
     d twist/d phi = (r / h) x d rocker/d phi."""
     setup = reference_vehicle.setup.with_values({f"{axle}.arb_rocker_lever_m": lever_m})
     vehicle = reference_vehicle.with_setup(setup)
@@ -225,7 +225,7 @@ def test_bar_twists_by_pickup_radius_over_lever_length(reference_vehicle, axle, 
 
 @pytest.mark.parametrize("axle", ["front", "rear"])
 def test_longer_arb_lever_softens_the_bar_as_its_inverse_square(reference_vehicle, axle):
-    """car.md: a larger anti-roll rocker height is a softer system, rate ~ h^-2."""
+    """Source model: a larger anti-roll rocker height is a softer system, rate ~ h^-2."""
     stiffness = {}
     for lever in (0.035, 0.050, 0.065):
         setup = reference_vehicle.setup.with_values({f"{axle}.arb_rocker_lever_m": lever})

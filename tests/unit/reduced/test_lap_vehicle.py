@@ -241,7 +241,7 @@ def test_brake_balance_moves_the_braking_limit(vehicle, tyre):
 
 
 def test_stiffer_front_roll_moves_load_transfer_forward(vehicle, tyre, car):
-    """A shorter front anti-roll lever stiffens the front in roll (car.md): more of the
+    """A shorter front anti-roll lever stiffens the front in roll (source model): more of the
     elastic transfer goes to the front axle (methods.md s. 6)."""
     setup = vehicle.setup.with_values({"front.arb_rocker_lever_m": 0.03})
     stiff = QuasiStaticCar.from_vehicle(vehicle.with_setup(setup), tyre=tyre)
