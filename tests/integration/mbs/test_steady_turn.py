@@ -46,3 +46,7 @@ def test_steady_turn_lateral_acceleration_is_v2_over_r(reference_vehicle, speed_
     assert np.mean(steady["fz_rr_n"]) > np.mean(steady["fz_rl_n"]) + 100.0
     assert np.mean(steady["chassis_roll_deg"]) > 0.3
     assert np.mean(steady["arb_torque_front_nm"]) != 0.0
+    # the aligning moments push the rack back: the driver holds a left (+) torque that
+    # balances the tie-rod forces on the rack (-p F), a few N m at this lateral acceleration
+    torque = np.mean(steady["steering_wheel_torque_nm"])
+    assert 1.0 < torque < 30.0
