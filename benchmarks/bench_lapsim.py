@@ -18,12 +18,13 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.reduced import GGVEnvelope, QuasiStaticCar, Track, load_track, simulate_lap
+from fsae_mbs.lapsim import GGVEnvelope, QuasiStaticCar, simulate_lap
+from fsae_mbs.track import Track, load_track
 from fsae_mbs.tyre import Pac2002Tyre
 
 REPO = Path(__file__).resolve().parents[1]
 VEHICLE = REPO / "vehicles" / "fsae_reference"
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 TRACKS = [REPO / "tracks" / name for name in
           ("fsae_acceleration.csv", "fsae_skidpad.csv", "fsae_autocross.csv")]  # fmt: skip
 

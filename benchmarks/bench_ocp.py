@@ -29,7 +29,7 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 VEHICLE_DIR = REPO / "vehicles" / "fsae_reference"
 TIME_LIMIT_S = 20.0  #: issue 7: optimal status in at most 20 s of wall time on one core
 
@@ -39,14 +39,12 @@ def main() -> int:
     parser.add_argument("--schemes", action="store_true", help="grid and collocation study")
     parser.add_argument("--solvers", action="store_true", help="MUMPS against SPRAL")
     args = parser.parse_args()
-    if not FSG.is_file():
-        print(f"shared track {FSG} not found (shared/ must be a sibling of the repo)")
-        return 1
     started = time.perf_counter()
     from fsae_mbs.io.vehicle_toml import load_vehicle
-    from fsae_mbs.reduced.lapsim import simulate_lap
-    from fsae_mbs.reduced.ocp import MinimumLapTimeProblem, OcpSettings, fit_metamodels
-    from fsae_mbs.reduced.track import load_track
+    from fsae_mbs.lapsim.lap import simulate_lap
+    from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.track import load_track
 
     vehicle = load_vehicle(VEHICLE_DIR)
     track = load_track(FSG, step_m=1.0)
@@ -56,7 +54,9 @@ def main() -> int:
     models = fit_metamodels(vehicle)
     fit_time = time.perf_counter() - tick
     tick = time.perf_counter()
-    problem = MinimumLapTimeProblem(vehicle, track, OcpSettings(step_m=1.0), metamodels=models)
+    problem = MinimumLapTimeProblem(
+        car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=1.0)
+    )
     nlp_time = time.perf_counter() - tick
     tick = time.perf_counter()
     quasi_static = simulate_lap(vehicle, problem.track)
@@ -108,13 +108,18 @@ def main() -> int:
 
 def _centreline_split(vehicle, track, models, quasi_static, baseline):
     """The same OCP with the car held on the centreline (1 cm either side)."""
-    from fsae_mbs.reduced.ocp import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.car import car_from_vehicle
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
 
-    narrow = MinimumLapTimeProblem(vehicle, track, OcpSettings(step_m=1.0), metamodels=models)
+    narrow = MinimumLapTimeProblem(
+        car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=1.0)
+    )
     half = narrow.car.half_width_m + 0.01
     width = np.full(track.s_m.shape, half)
     on_line = dataclasses.replace(track, width_left_m=width, width_right_m=width)
-    narrow = MinimumLapTimeProblem(vehicle, on_line, OcpSettings(step_m=1.0), metamodels=models)
+    narrow = MinimumLapTimeProblem(
+        car_from_vehicle(vehicle, metamodels=models), on_line, OcpSettings(step_m=1.0)
+    )
     held = narrow.solve(initial_guess=quasi_static)
     if not held.success:
         print(f"  OCP on the centreline: {held.message}")
@@ -164,9 +169,8 @@ def _fit_errors(models):
 
 def _tyre_error(vehicle):
     from fsae_mbs.tyre.casadi_pac2002 import tyre_force_function
-    from fsae_mbs.tyre.pac2002 import Pac2002Tyre
 
-    tyre = Pac2002Tyre.from_tir(vehicle.tyre_file)
+    tyre = vehicle.tyre
     grids = np.meshgrid(
         np.linspace(50, 3000, 25),
         np.linspace(-0.3, 0.3, 25),
@@ -185,7 +189,8 @@ def _tyre_error(vehicle):
 
 
 def _schemes(vehicle, track, models, quasi_static):
-    from fsae_mbs.reduced.ocp import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.car import car_from_vehicle
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
 
     print("  grid and collocation study (cold starts):")
     cases = [
@@ -198,7 +203,9 @@ def _schemes(vehicle, track, models, quasi_static):
     ]
     for scheme, step, degree in cases:
         settings = OcpSettings(step_m=step, scheme=scheme, radau_degree=degree)
-        problem = MinimumLapTimeProblem(vehicle, track, settings, metamodels=models)
+        problem = MinimumLapTimeProblem(
+            car_from_vehicle(vehicle, metamodels=models), track, settings
+        )
         result = problem.solve(initial_guess=quasi_static)
         label = f"{scheme} {step:g} m" + (f" d={degree}" if scheme == "radau" else "")
         print(
@@ -209,11 +216,14 @@ def _schemes(vehicle, track, models, quasi_static):
 
 
 def _solvers(vehicle, track, models, quasi_static):
-    from fsae_mbs.reduced.ocp import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.car import car_from_vehicle
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
 
     for solver in ("mumps", "spral"):
         settings = OcpSettings(step_m=1.0, linear_solver=solver)
-        problem = MinimumLapTimeProblem(vehicle, track, settings, metamodels=models)
+        problem = MinimumLapTimeProblem(
+            car_from_vehicle(vehicle, metamodels=models), track, settings
+        )
         result = problem.solve(initial_guess=quasi_static)
         print(
             f"  linear solver {solver:<6s} {result.iterations} it, {result.solve_time_s:.2f} s, "

@@ -1,7 +1,8 @@
 """fsae_mbs: full-vehicle multibody simulation of Formula SAE cars on Exudyn.
 
 The public API is flat and cheap to import: the vehicle data loads eagerly; everything
-else (the tyre, the kinematics, the events, the multibody model and the reduced layers)
+else (the tyre, the kinematics, the events, the multibody model, the lap simulation and
+the optimal control)
 loads on first use, so that ``import fsae_mbs`` never pays for Exudyn or CasADi.
 
 Quick use::
@@ -35,11 +36,13 @@ _LAZY = {
     "Result": "fsae_mbs.result",
     "run_event": "fsae_mbs.events",
     "run_all": "fsae_mbs.events",
-    "load_track": "fsae_mbs.reduced",
-    "simulate_lap": "fsae_mbs.reduced",
-    "build_envelope": "fsae_mbs.reduced",
-    "solve_min_lap_time": "fsae_mbs.reduced.ocp",
-    "MinimumLapTimeProblem": "fsae_mbs.reduced.ocp",
+    "load_track": "fsae_mbs.track",
+    "simulate_lap": "fsae_mbs.lapsim",
+    "build_envelope": "fsae_mbs.lapsim",
+    "run_lap": "fsae_mbs.lapsim",
+    "solve_min_lap_time": "fsae_mbs.ocp",
+    "MinimumLapTimeProblem": "fsae_mbs.ocp",
+    "run_ocp": "fsae_mbs.ocp",
 }
 
 __all__ = [

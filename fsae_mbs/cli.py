@@ -20,7 +20,8 @@ SUBCOMMAND_MODULES = (
     "fsae_mbs.tyre.cli",
     "fsae_mbs.mbs.cli",
     "fsae_mbs.events.cli",
-    "fsae_mbs.reduced.cli",
+    "fsae_mbs.lapsim.cli",
+    "fsae_mbs.ocp.cli",
 )
 
 

@@ -58,7 +58,7 @@ def lap_times(vehicle) -> dict:
 
 def ocp_lap(vehicle) -> float:
     import fsae_mbs
-    from fsae_mbs.reduced.ocp import OcpSettings
+    from fsae_mbs.ocp import OcpSettings
 
     track = fsae_mbs.load_track(TRACKS["fsg"], step_m=1.0)
     return fsae_mbs.solve_min_lap_time(vehicle, track, settings=OcpSettings(step_m=1.0)).lap_time_s

@@ -10,8 +10,9 @@ import pytest
 ca = pytest.importorskip("casadi")
 
 from fsae_mbs.io.vehicle_toml import load_vehicle  # noqa: E402
-from fsae_mbs.reduced.ocp import MinimumLapTimeProblem, OcpSettings, fit_metamodels  # noqa: E402
-from fsae_mbs.reduced.track import Track  # noqa: E402
+from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels  # noqa: E402
+from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings  # noqa: E402
+from fsae_mbs.track import Track  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -39,7 +40,9 @@ def test_assembled_equals_casadi_derivatives(vehicle_and_models, scheme):
     results = []
     for mode in ("assembled", "casadi"):
         settings = OcpSettings(step_m=3.0, scheme=scheme, radau_degree=2, derivatives=mode)
-        problem = MinimumLapTimeProblem(vehicle, track, settings, metamodels=models)
+        problem = MinimumLapTimeProblem(
+            car_from_vehicle(vehicle, metamodels=models), track, settings
+        )
         rng = np.random.default_rng(3)
         w = problem._initial_vector(_Speed(track), None, np.zeros(4))
         w = w * (1.0 + 0.05 * rng.standard_normal(w.size))

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.reduced.ocp_collocation import build_grid, radau_coefficients
+from fsae_mbs.ocp.collocation import build_grid, radau_coefficients
 
 
 def _defects(grid, x, dx):

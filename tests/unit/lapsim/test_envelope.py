@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.reduced import GGVEnvelope, QuasiStaticCar
+from fsae_mbs.lapsim import GGVEnvelope, QuasiStaticCar
 from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.units import G
 

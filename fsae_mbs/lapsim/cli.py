@@ -1,25 +1,22 @@
-"""Subcommands of the reduced models: ``fsae-mbs lap`` (quasi-static lap time).
+"""``fsae-mbs lap``: the quasi-static lap time from the command line.
 
 Only argparse is imported at module level; the lap model loads inside the handler, so the
-command never imports Exudyn. Each subcommand has its own ``_register_<name>`` function;
-:func:`register` calls them all (add more there).
+command never imports Exudyn. :func:`add_common_arguments` is the argument set of every
+command that drives a car over a track (``fsae-mbs ocp`` uses it too).
 """
 
 from __future__ import annotations
 
 import argparse
 
-from fsae_mbs.reduced import ocp_cli
-
 
 def register(subparsers) -> None:
-    """Add this room's subcommands to the ``fsae-mbs`` parser."""
+    """Add the ``lap`` subcommand to the ``fsae-mbs`` parser."""
     _register_lap(subparsers)
-    ocp_cli.register(subparsers)
 
 
 def add_common_arguments(parser: argparse.ArgumentParser, step_m: float, step_help: str) -> None:
-    """The arguments every reduced-model command shares: track, car, set-up, road, output."""
+    """The arguments every track command shares: track, car, set-up, road, output."""
     parser.add_argument("track", metavar="TRACK", help="track CSV file")
     parser.add_argument("vehicle_dir", metavar="VEHICLE_DIR", help="vehicle folder")
     parser.add_argument("--setup", metavar="FILE", help="set-up TOML (default: the baseline)")
@@ -34,7 +31,9 @@ def add_common_arguments(parser: argparse.ArgumentParser, step_m: float, step_he
         "--step", type=float, default=step_m, metavar="M", help=f"{step_help}, m (default {step_m})"
     )
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
-    parser.add_argument("--plot", metavar="DIR", help="write plots (PNG) into DIR")
+    parser.add_argument(
+        "--plot", metavar="DIR", help="write plots (PNG), channels (CSV) and summary into DIR"
+    )
 
 
 def common_arguments(args: argparse.Namespace) -> dict:
@@ -73,14 +72,13 @@ def _register_lap(subparsers) -> None:
 
 def _run_lap(args: argparse.Namespace) -> int:
     import json
+    import sys
 
-    from fsae_mbs.reduced.lap_command import run_lap_command
+    from fsae_mbs.lapsim.command import format_report, run_lap_command
 
     report = run_lap_command(**common_arguments(args), vary=args.vary)
-    if args.json:
-        print(json.dumps(report, indent=2))
-    else:
-        from fsae_mbs.reduced.lap_command import format_report
-
-        print(format_report(report))
+    print(json.dumps(report, indent=2) if args.json else format_report(report))
+    if report["status"] != "passed":
+        print(f"fsae-mbs lap: error: {report['reason']}", file=sys.stderr)
+        return 2
     return 0

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from fsae_mbs.io.track_csv import read_track_table
-from fsae_mbs.reduced import load_track
+from fsae_mbs.track import load_track
 
-TRACKS = Path(__file__).resolve().parents[3] / "tracks"
+TRACKS = Path(__file__).resolve().parents[2] / "tracks"
 SHIPPED = sorted(TRACKS.glob("*.csv"))
 
 

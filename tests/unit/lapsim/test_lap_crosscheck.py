@@ -19,7 +19,8 @@ import pytest
 from support import REPO
 
 from fsae_mbs import events
-from fsae_mbs.reduced import build_envelope, load_track, simulate_lap, steady_state_cornering_speed
+from fsae_mbs.lapsim import build_envelope, simulate_lap, steady_state_cornering_speed
+from fsae_mbs.track import load_track
 from fsae_mbs.units import KPH
 
 

@@ -1,7 +1,9 @@
-"""What ``fsae-mbs lap`` does: load, simulate, optionally vary one set-up parameter, report.
+"""What ``fsae-mbs lap`` does: load, run the lap, optionally vary one set-up parameter, report.
 
-The report is a plain dict with units in its keys (``lap_time_s``, ``max_speed_kph``),
-ready for JSON; :func:`format_report` renders it as a readable table.
+The report is the lap :class:`~fsae_mbs.result.Outcome`'s JSON (the lap summary with units
+in its keys, ``lap_time_s``, ``max_speed_kph``, plus ``status``, ``reason`` and the hashes)
+with the variation, the plots and the wall time; :func:`format_report` renders it as a
+readable table.
 """
 
 from __future__ import annotations
@@ -13,10 +15,8 @@ import numpy as np
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
-from fsae_mbs.reduced.envelope import GGVEnvelope
-from fsae_mbs.reduced.lapsim import simulate_lap
-from fsae_mbs.reduced.track import load_track
-from fsae_mbs.reduced.vehicle_model import QuasiStaticCar
+from fsae_mbs.lapsim.lap import run_lap
+from fsae_mbs.track import load_track
 
 #: Set-up parameters the quasi-static model does not see (dampers act in transients only;
 #: static toe only moves where on the slip curve the peak is reached).
@@ -44,35 +44,22 @@ def run_lap_command(
     vary : str, optional
         ``"KEY=LOW:HIGH:N"`` or ``"KEY=a,b,c"``, KEY a dotted set-up parameter.
     plot_dir : path-like, optional
-        Folder for the plots of the baseline lap.
+        Folder for the baseline lap's outcome: plots, channel CSV files and summary JSON.
     """
     start = time.perf_counter()
     setup = load_setup(setup_path) if setup_path else None
     vehicle = load_vehicle(vehicle_dir, setup=setup).on_road(road_friction)
     track = load_track(track_path, step_m=step_m)
-    tyre = _load_tyre(vehicle)
-    result = _lap(vehicle, tyre, track)
-    report = result.summary()
-    if vary:
-        report["variation"] = _variation(vehicle, tyre, track, vary)
-    if plot_dir:
-        from fsae_mbs.reduced.plots import plot_lap
-
-        report["plots"] = [str(path) for path in plot_lap(result, plot_dir)]
+    outcome = run_lap(vehicle, track)
+    report = outcome.to_json()
+    if vary and outcome.passed:
+        report["variation"] = _variation(vehicle, track, vary)
+    if plot_dir and outcome.passed:
+        files = outcome.save(plot_dir)
+        report["plots"] = [str(path) for path in files if path.suffix == ".png"]
+        report["files"] = [str(path) for path in files]
     report["wall_time_s"] = time.perf_counter() - start
     return report
-
-
-def _load_tyre(vehicle):
-    from fsae_mbs.tyre import Pac2002Tyre
-
-    return Pac2002Tyre.from_tir(vehicle.tyre_file)
-
-
-def _lap(vehicle, tyre, track):
-    """The lap of ``vehicle`` (its set-up in force) on ``tyre``, envelope built here."""
-    car = QuasiStaticCar.from_vehicle(vehicle, tyre=tyre)
-    return simulate_lap(GGVEnvelope.build(car), track)
 
 
 def parse_variation(text: str) -> tuple[str, list]:
@@ -108,7 +95,7 @@ def _number_or_text(value: str):
         return value
 
 
-def _variation(vehicle, tyre, track, text: str) -> dict:
+def _variation(vehicle, track, text: str) -> dict:
     key, values = parse_variation(text)
     if key not in vehicle.setup.parameter_names():
         known = ", ".join(vehicle.setup.parameter_names())
@@ -116,13 +103,16 @@ def _variation(vehicle, tyre, track, text: str) -> dict:
     rows = []
     for value in values:
         setup = vehicle.setup.with_values({key: value})
-        result = _lap(vehicle.with_setup(setup), tyre, track)
+        outcome = run_lap(vehicle.with_setup(setup), track)
+        if not outcome.passed:
+            rows.append({"value": value, "status": outcome.status.value, "reason": outcome.reason})
+            continue
         rows.append(
             {
                 "value": value,
-                "lap_time_s": result.lap_time_s,
-                "sector_times_s": result.sector_times_s,
-                "max_lat_acc_g": result.summary()["max_lat_acc_g"],
+                "lap_time_s": outcome.summary["lap_time_s"],
+                "sector_times_s": outcome.summary["sector_times_s"],
+                "max_lat_acc_g": outcome.summary["max_lat_acc_g"],
             }
         )
     out = {"parameter": key, "runs": rows}
@@ -133,6 +123,8 @@ def _variation(vehicle, tyre, track, text: str) -> dict:
 
 def format_report(report: dict) -> str:
     """A readable table of a report."""
+    if report["status"] != "passed":
+        return f"{report['vehicle']} ({report['setup']}) on {report['track']}: {report['reason']}"
     lines = [
         f"{report['vehicle']} ({report['setup']}) on {report['track']}, "
         f"road friction {report['road_friction']:.2f}",
@@ -155,6 +147,9 @@ def format_report(report: dict) -> str:
         for row in variation["runs"]:
             value = row["value"]
             shown = f"{value:g}" if isinstance(value, float) else str(value)
+            if "lap_time_s" not in row:
+                lines.append(f"    {shown:>14}  {row['reason']}")
+                continue
             lines.append(
                 f"    {shown:>14}  {row['lap_time_s']:9.3f} s  ({row['lap_time_s'] - base:+.3f} s)"
             )

@@ -1,21 +1,24 @@
-"""Minimum-lap-time optimal control with suspension set-up parameters (methods.md sec. 7).
+"""Minimum-lap-time optimal control with suspension set-up parameters.
+
+The procedure: docs/procedures.md, "Minimum-lap-time optimal control".
 
 Frames: the track's curvilinear coordinates (arc length ``s``, lateral offset ``n``
 positive left, heading relative to the centreline) and the ISO 8855 vehicle frame of
-:mod:`fsae_mbs.reduced.ocp_model`; the racing line is returned in the track's ground
+:mod:`fsae_mbs.ocp.model`; the racing line is returned in the track's ground
 frame too. SI inside; results carry units in their names.
 
 The problem: minimise the lap time ``T = integral dt/ds ds`` of the curvilinear
-double-track model (:mod:`~fsae_mbs.reduced.ocp_model`, PAC2002 tyres in CasADi,
-suspension meta-models, aero map) over a closed lap (periodic) or an open track (start
+double-track model (:mod:`~fsae_mbs.ocp.model`) of a car model
+(:class:`~fsae_mbs.ocp.car.CarModel`: the car's numbers, its tyre's forces in CasADi, the
+suspension meta-models and the aero map) over a closed lap (periodic) or an open track (start
 state given), transcribed by direct collocation along ``s``
-(:mod:`~fsae_mbs.reduced.ocp_collocation`) and solved by IPOPT with exact derivatives from
+(:mod:`~fsae_mbs.ocp.collocation`) and solved by IPOPT with exact derivatives from
 CasADi's automatic differentiation. The static parameters (ride-height offsets and
 spring-rate offsets of each axle) are decision variables when freed, constants (zero
 offsets = the set-up) otherwise. A small penalty on the rates of steer and longitudinal
 force along ``s`` regularises the controls (its share of the cost is reported).
 
-Choices, as measured on the shared FSG track (308 m; ``benchmarks/bench_ocp.py``):
+Choices, as measured on the FSG track (308 m; ``benchmarks/bench_ocp.py``):
 
 - Transcription: trapezoidal collocation on the 1 m track nodes. Radau collocation of
   degree 2 or 3 on the same nodes gives the same lap to 1 ms (6e-5) at three times the
@@ -23,7 +26,7 @@ Choices, as measured on the shared FSG track (308 m; ``benchmarks/bench_ocp.py``
   trapezoidal grid is converged, and the cheapest.
 - Derivatives: CasADi's AD of the model at one point, mapped over the grid and
   assembled into the NLP's sparse Jacobian and Lagrangian Hessian by constant maps
-  (:mod:`~fsae_mbs.reduced.ocp_derivatives`): the same exact derivatives as expanding
+  (:mod:`~fsae_mbs.ocp.derivatives`): the same exact derivatives as expanding
   the whole NLP to SX (tested), built in 0.1 s instead of about 6 s.
 - Initial guess: the quasi-static lap's speed on the centreline with kinematic steer,
   rigid-body load transfer and slips from the axle forces. (A guess trimmed to steady
@@ -35,7 +38,7 @@ Choices, as measured on the shared FSG track (308 m; ``benchmarks/bench_ocp.py``
 
 Usage::
 
-    problem = MinimumLapTimeProblem(vehicle, track)
+    problem = MinimumLapTimeProblem(car_from_vehicle(vehicle), track)
     baseline = problem.solve()
     tuned = problem.solve(free=("ride_height", "spring_rate"), warm_start=baseline)
 
@@ -56,9 +59,10 @@ import casadi as ca
 import numpy as np
 
 from fsae_mbs.errors import InputError, SimulationError
-from fsae_mbs.reduced.ocp_collocation import build_grid, to_casadi
-from fsae_mbs.reduced.ocp_derivatives import AssembledDerivatives, Layout, rate_penalty
-from fsae_mbs.reduced.ocp_model import (
+from fsae_mbs.ocp.car import CarModel, car_from_vehicle
+from fsae_mbs.ocp.collocation import build_grid, to_casadi
+from fsae_mbs.ocp.derivatives import AssembledDerivatives, Layout, rate_penalty
+from fsae_mbs.ocp.model import (
     CHANNEL_NAMES,
     CONTROL_NAMES,
     CONTROL_SCALE,
@@ -69,7 +73,6 @@ from fsae_mbs.reduced.ocp_model import (
     PARAMETER_SCALE,
     STATE_NAMES,
     STATE_SCALE,
-    OcpCar,
     build_model,
 )
 from fsae_mbs.units import G as G_STANDARD
@@ -152,11 +155,11 @@ class OcpSettings:
     step_m : float
         Arc-length step of the grid (the track is resampled), m.
     scheme : str
-        ``"trapezoidal"`` or ``"radau"`` (see :mod:`~fsae_mbs.reduced.ocp_collocation`).
+        ``"trapezoidal"`` or ``"radau"`` (see :mod:`~fsae_mbs.ocp.collocation`).
     radau_degree : int
     road_friction : float, optional
-        Road friction relative to the tyre file's test surface (LMUX, LMUY scaling);
-        default the vehicle's road (``vehicle.road_friction``).
+        Road friction relative to the tyre's test surface (LMUX, LMUY scaling for
+        PAC2002); default the car model's road (for an FSAE car ``vehicle.road_friction``).
     max_iterations : int
         IPOPT iteration limit.
     max_wall_time_s : float
@@ -180,7 +183,7 @@ class OcpSettings:
         IPOPT print level (0 silent, 5 verbose).
     derivatives : str
         How the NLP derivatives are made: ``"assembled"`` (per-point AD, mapped and
-        assembled, see :mod:`~fsae_mbs.reduced.ocp_derivatives`; fastest), ``"expanded"``
+        assembled, see :mod:`~fsae_mbs.ocp.derivatives`; fastest), ``"expanded"``
         (CasADi differentiates the NLP expanded to SX: slow to build) or ``"casadi"``
         (CasADi differentiates the MX graph).
     ipopt_options : mapping
@@ -292,44 +295,48 @@ class OcpResult:
 
 
 class MinimumLapTimeProblem:
-    """The NLP of one vehicle on one track, built once and solved many times.
+    """The NLP of one car on one track, built once and solved many times.
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The car with its set-up.
+    car_model : CarModel
+        The car (:func:`~fsae_mbs.ocp.car.car_from_vehicle` for an FSAE vehicle).
     track : Track
-        The track (:func:`fsae_mbs.reduced.track.load_track`); resampled to the step.
+        The track (:func:`fsae_mbs.track.load_track`); resampled to the step.
     settings : OcpSettings, optional
-    aero_map : AeroMap, optional
-        Default ``<vehicle dir>/aero_map.toml``.
-    metamodels : dict, optional
-        ``{"front": AxleMetaModel, "rear": AxleMetaModel}``; default fitted here from the
-        kinematics room's suspension model.
-    tyre : Pac2002Tyre, optional
-        Default the vehicle's tyre file; road friction of the settings is applied.
+        Its ``road_friction``, when given, puts the car on that road.
     bounds : StaticParameterBounds, optional
+
+    Attributes
+    ----------
+    car_model : CarModel
+        On the road of the problem.
+    car, tyre, metamodels, aero_map
+        Its parts; ``tyre`` with the road friction applied.
     """
 
     def __init__(
         self,
-        vehicle,
+        car_model: CarModel,
         track,
         settings: OcpSettings | None = None,
-        aero_map=None,
-        metamodels: Mapping | None = None,
-        tyre=None,
         bounds: StaticParameterBounds | None = None,
     ):
         started = time.perf_counter()
+        if not isinstance(car_model, CarModel):
+            raise InputError(
+                f"takes a CarModel, got {type(car_model).__name__} (for a Vehicle: "
+                "car_from_vehicle(vehicle), or solve_min_lap_time / run_ocp)",
+                key="car_model",
+            )
         self.settings = settings or OcpSettings()
-        self.vehicle = vehicle = vehicle.on_road(self.settings.road_friction)
+        self.car_model = car_model = car_model.on_road(self.settings.road_friction)
         self.bounds = bounds or StaticParameterBounds()
         self.track = track.resample(self.settings.step_m)
-        self.tyre = _tyre(vehicle, tyre).with_road_friction(vehicle.road_friction)
-        self.aero_map = aero_map or _aero_map(vehicle)
-        self.metamodels = dict(metamodels) if metamodels is not None else fit_metamodels(vehicle)
-        self.car = OcpCar.from_vehicle(vehicle, self.tyre)
+        self.tyre = car_model.road_tyre()
+        self.aero_map = car_model.aero_map
+        self.metamodels = dict(car_model.metamodels)
+        self.car = car_model.car
         self.model = build_model(
             self.car, self.tyre, self.metamodels, self.aero_map, self.settings.max_slip_angle_rad
         )
@@ -491,7 +498,8 @@ class MinimumLapTimeProblem:
             Values (SI, keys of :data:`PARAMETER_KEYS`) of the parameters held fixed, and
             the start values of the free ones; default 0 (the set-up).
         initial_guess : LapResult or OcpResult, optional
-            A speed trace to start from; default the quasi-static lap on the centreline.
+            A speed trace to start from; default the quasi-static lap on the centreline
+            (needs the car model's ``vehicle``; a car given as data needs a guess).
         warm_start : OcpResult, optional
             A previous solution of this problem (primal and dual) to start from.
         start_speed_m_per_s : float, optional
@@ -693,7 +701,13 @@ class MinimumLapTimeProblem:
 
     def _guess_speed(self, initial_guess) -> np.ndarray:
         if initial_guess is None:
-            initial_guess = quasi_static_lap(self.vehicle, self.track)
+            if self.car_model.vehicle is None:
+                raise InputError(
+                    f"{self.car_model.name} has no vehicle for a quasi-static lap: give the "
+                    "speed trace to start from",
+                    key="initial_guess",
+                )
+            initial_guess = quasi_static_lap(self.car_model.vehicle, self.track)
         s = np.asarray(initial_guess.s_m, dtype=float)
         v = np.asarray(initial_guess.speed_m_per_s, dtype=float)
         if self.track.closed:
@@ -806,35 +820,14 @@ def _parameter_values(parameters) -> np.ndarray:
     return values
 
 
-def _tyre(vehicle, tyre):
-    if tyre is not None:
-        return tyre
-    from fsae_mbs.tyre.pac2002 import Pac2002Tyre
-
-    return Pac2002Tyre.from_tir(vehicle.tyre_file)
-
-
-def _aero_map(vehicle):
-    from fsae_mbs.reduced.ocp_aero import load_aero_map
-
-    return load_aero_map(vehicle)
-
-
-def fit_metamodels(vehicle, **options) -> dict:
-    """Fit the suspension meta-models of both axles (see :mod:`~.ocp_metamodel`)."""
-    from fsae_mbs.reduced.ocp_metamodel import fit_axle_metamodel
-
-    return {axle: fit_axle_metamodel(vehicle, axle, **options) for axle in ("front", "rear")}
-
-
 def quasi_static_lap(vehicle, track):
-    """The quasi-static lap on the centreline (the reduced room's lap simulation)."""
-    from fsae_mbs.reduced.lapsim import simulate_lap
+    """The quasi-static lap on the centreline (:func:`fsae_mbs.lapsim.simulate_lap`)."""
+    from fsae_mbs.lapsim.lap import simulate_lap
 
     return simulate_lap(vehicle, track)
 
 
-def centreline_guess(car: OcpCar, track, s_m, speed, aero_map) -> tuple[np.ndarray, np.ndarray]:
+def centreline_guess(car, track, s_m, speed, aero_map) -> tuple[np.ndarray, np.ndarray]:
     """States and controls on the centreline at the given speed trace (SI).
 
     Kinematic steer, yaw rate ``v kappa``, longitudinal force from ``v dv/ds`` plus drag,
@@ -884,15 +877,31 @@ def _speed_slope(s, v, track) -> np.ndarray:
     return (np.roll(v, -1) - np.roll(v, 1)) / (ahead - behind)
 
 
+def as_car_model(vehicle_or_car, **options) -> CarModel:
+    """A :class:`CarModel` as it is, or the one of an FSAE vehicle (``car_from_vehicle``
+    with ``options``: ``metamodels``, ``aero_map``)."""
+    if isinstance(vehicle_or_car, CarModel):
+        if options:
+            raise InputError(f"{', '.join(options)}: give them in the CarModel itself")
+        return vehicle_or_car
+    return car_from_vehicle(vehicle_or_car, **options)
+
+
 def solve_min_lap_time(
-    vehicle,
+    vehicle_or_car,
     track,
     free: Iterable[str] = (),
     settings: OcpSettings | None = None,
     raise_on_failure: bool = True,
+    bounds: StaticParameterBounds | None = None,
     **options,
 ) -> OcpResult:
     """Build and solve the minimum-lap-time problem once (see :class:`MinimumLapTimeProblem`).
+
+    Parameters
+    ----------
+    vehicle_or_car : Vehicle or CarModel
+        A vehicle becomes ``car_from_vehicle(vehicle, **options)``.
 
     Raises
     ------
@@ -900,7 +909,8 @@ def solve_min_lap_time(
         When IPOPT does not reach its optimal status and ``raise_on_failure`` is True; its
         ``partial`` is the result with the status and the last iterate.
     """
-    problem = MinimumLapTimeProblem(vehicle, track, settings, **options)
+    car_model = as_car_model(vehicle_or_car, **options)
+    problem = MinimumLapTimeProblem(car_model, track, settings, bounds)
     result = problem.solve(free=free)
     if raise_on_failure and not result.success:
         raise OcpSolveError(result)
@@ -917,6 +927,7 @@ __all__ = [
     "OcpSettings",
     "OcpSolveError",
     "StaticParameterBounds",
+    "as_car_model",
     "centreline_guess",
     "solve_min_lap_time",
 ]

@@ -10,12 +10,12 @@ from pathlib import Path
 import pytest
 
 from fsae_mbs.cli import main
-from fsae_mbs.reduced.lap_command import parse_variation
+from fsae_mbs.lapsim.command import parse_variation
 
 REPO = Path(__file__).resolve().parents[3]
 VEHICLE = REPO / "vehicles" / "fsae_reference"
 TRACKS = REPO / "tracks"
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 
 
 def run_json(capsys, *args) -> dict:
@@ -36,8 +36,6 @@ def test_json_report_of_the_acceleration_run(capsys):
 
 
 def test_fsg_lap_command(capsys):
-    if not FSG.is_file():
-        pytest.skip(f"shared reference track not found: {FSG}")
     report = run_json(capsys, FSG, VEHICLE)
     assert report["closed"] is True
     assert report["distance_m"] == pytest.approx(307.9, abs=0.5)
@@ -110,7 +108,7 @@ def test_lap_command_does_not_import_exudyn():
         "from fsae_mbs.cli import main\n"
         "with contextlib.redirect_stdout(io.StringIO()):\n"
         f"    assert main(['lap', {str(TRACKS / 'fsae_skidpad.csv')!r}, {str(VEHICLE)!r}]) == 0\n"
-        "import fsae_mbs.reduced\n"
+        "import fsae_mbs.lapsim\n"
         "assert 'exudyn' not in sys.modules, 'exudyn was imported'\n"
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO)

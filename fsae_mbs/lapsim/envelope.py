@@ -15,7 +15,7 @@ At every speed of a grid the envelope holds:
   limit decides, plus the brake torque limit).
 
 Each tyre's limits come from its PAC2002 peaks at its own load and camber
-(:class:`~fsae_mbs.reduced.tyre_limits.TyreLimits`); a tyre's longitudinal and lateral
+(:class:`~fsae_mbs.lapsim.tyre_limits.TyreLimits`); a tyre's longitudinal and lateral
 use combine on a friction ellipse between its pure-slip peaks, and the two tyres of an
 axle share its lateral force in proportion to their peaks. Loads depend on ``ax``, so each
 limit is found by bisection on ``ax`` over the feasibility test.
@@ -28,8 +28,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fsae_mbs.reduced.tyre_limits import TyreLimits
-from fsae_mbs.reduced.vehicle_model import QuasiStaticCar
+from fsae_mbs.lapsim.car import QuasiStaticCar
+from fsae_mbs.lapsim.tyre_limits import TyreLimits
 from fsae_mbs.vehicle import CORNERS
 
 N_SPEEDS = 61  #: speed nodes from 0 to the top of the grid

@@ -11,7 +11,7 @@ import pytest
 pytest.importorskip("casadi")
 
 from fsae_mbs.cli import main  # noqa: E402
-from fsae_mbs.reduced.ocp_plots import PLOT_FILES  # noqa: E402
+from fsae_mbs.ocp.plots import PLOT_FILES  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
 VEHICLE_DIR = REPO / "vehicles" / "fsae_reference"

@@ -12,8 +12,10 @@ import types
 import numpy as np
 import pytest
 
-from fsae_mbs.reduced import GGVEnvelope, QuasiStaticCar, SuspensionSummary, Track, simulate_lap
-from fsae_mbs.reduced.vehicle_model import AxleSummary, Drive
+from fsae_mbs.lapsim import GGVEnvelope, QuasiStaticCar, SuspensionSummary, simulate_lap
+from fsae_mbs.lapsim.car import Drive
+from fsae_mbs.lapsim.suspension import AxleSummary
+from fsae_mbs.track import Track
 from fsae_mbs.units import RPM, G
 from fsae_mbs.vehicle import CORNERS, Aero, Brakes, Powertrain
 

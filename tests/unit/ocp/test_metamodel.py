@@ -9,7 +9,7 @@ import pytest
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.vehicle_toml import load_vehicle
-from fsae_mbs.reduced.ocp_metamodel import TERM_NAMES, fit_axle_metamodel, fit_quadratic
+from fsae_mbs.ocp.metamodel import TERM_NAMES, fit_axle_metamodel, fit_quadratic
 
 REPO = Path(__file__).resolve().parents[3]
 

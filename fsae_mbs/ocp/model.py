@@ -1,10 +1,11 @@
-"""The car of the minimum-lap-time problem: a curvilinear double-track model in CasADi.
+"""The equations of the minimum-lap-time problem: a curvilinear double-track model in CasADi.
 
 Frames: the vehicle frame is ISO 8855 (x forward, y left, z up) with its origin at the
 centre of mass; the track frame is the curvilinear one of the centreline: arc length
 ``s``, lateral offset ``n`` (positive left) and heading ``xi`` of the car relative to the
 centreline tangent (positive anticlockwise). Curvature positive for left-hand bends.
-Tyres work in ISO-W wheel axes (:mod:`fsae_mbs.tyre.casadi_pac2002`). SI throughout.
+Tyres work in ISO-W wheel axes (the car model's :class:`~fsae_mbs.ocp.car.TyreForces`). SI
+throughout. The car's numbers, tyre, meta-models and aero map come from :mod:`fsae_mbs.ocp.car`.
 
 States ``x = (n, xi, vx, vy, r)``: offset (m), relative heading (rad), body-frame
 longitudinal and lateral speed (m/s), yaw rate (rad/s).
@@ -59,9 +60,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from fsae_mbs.tyre.axes import inclination_from_camber
-from fsae_mbs.tyre.casadi_pac2002 import combined_forces
-from fsae_mbs.units import G
+from fsae_mbs.ocp.car import CORNER_KEYS, DoubleTrackCar
 
 STATE_NAMES = ("n", "xi", "vx", "vy", "r")
 CONTROL_NAMES = ("delta", "fx", "kappa_f", "kappa_r", "fz_fl", "fz_fr", "fz_rl", "fz_rr")
@@ -82,160 +81,6 @@ EQUALITY_SCALE = np.array([1000.0, 1000.0, 1000.0, 1000.0, 1000.0, math.radians(
 INEQUALITY_SCALE = np.array([1000.0, 0.01, 0.01, 1.0, 1.0, 1.0, 1.0])
 
 SPLIT_SMOOTHING_N = 10.0  #: eps of the smooth drive/brake split, N
-DRIVE_SMOOTHING_M_PER_S = 0.5  #: width of the smoothing of the drive tables over speed, m/s
-CORNER_KEYS = ("fl", "fr", "rl", "rr")
-
-
-@dataclass(frozen=True)
-class OcpCar:
-    """The numbers of the vehicle the OCP model uses (SI; origin at the centre of mass).
-
-    Attributes
-    ----------
-    mass_kg, yaw_inertia_kg_m2 : float
-    cg_height_m : float
-        Centre-of-mass height above the ground, m.
-    x_front_m, x_rear_m : float
-        Axle positions from the centre of mass (front > 0, rear < 0), m.
-    half_track_front_m, half_track_rear_m : float
-    half_width_m : float
-        Half the car's overall width (wheel centre plus half a tyre), m.
-    wheel_radius_m : float
-        Loaded tyre radius at the static load (brake torque to force), m.
-    brake_balance_front : float
-        Share of the brake force on the front axle, 0-1.
-    max_brake_force_n : float
-        Full-pedal brake force at the ground, all four wheels, N.
-    drive_speeds_m_per_s, drive_forces_n : ndarray
-        Full-throttle tractive force at the rear wheels against speed (the lap room's
-        :class:`~fsae_mbs.reduced.vehicle_model.Drive`: gear by the upshift rule, clutch
-        slip below the launch speed), smoothed over :data:`DRIVE_SMOOTHING_M_PER_S`.
-    rotating_front_kg, rotating_driven_kg : ndarray
-        Equivalent translational masses of the spinning parts against the same speeds:
-        front wheels, and rear wheels plus the engine through the gear engaged (``Drive.
-        rotating_masses_kg``), smoothed likewise, kg.
-    max_steer_rad : float
-        Largest front road-wheel angle, rad.
-    rolling_resistance : float
-        QSY1 of the tyre: rolling-resistance force / normal load, -.
-    toe_rad : dict
-        Static toe of each corner (positive toe-in), rad.
-    inclination_rad : dict
-        ISO-W inclination of each corner from the static camber, rad.
-    pressure_front_pa, pressure_rear_pa : float
-        Tyre inflation pressures, Pa.
-    air_density_kg_per_m3, gravity_m_per_s2 : float
-    """
-
-    mass_kg: float
-    yaw_inertia_kg_m2: float
-    cg_height_m: float
-    x_front_m: float
-    x_rear_m: float
-    half_track_front_m: float
-    half_track_rear_m: float
-    half_width_m: float
-    wheel_radius_m: float
-    brake_balance_front: float
-    max_brake_force_n: float
-    drive_speeds_m_per_s: np.ndarray
-    drive_forces_n: np.ndarray
-    rotating_front_kg: np.ndarray
-    rotating_driven_kg: np.ndarray
-    max_steer_rad: float
-    rolling_resistance: float
-    toe_rad: dict
-    inclination_rad: dict
-    pressure_front_pa: float
-    pressure_rear_pa: float
-    air_density_kg_per_m3: float
-    gravity_m_per_s2: float = G
-
-    @classmethod
-    def from_vehicle(cls, vehicle, tyre) -> OcpCar:
-        """Extract the OCP numbers from a :class:`~fsae_mbs.vehicle.Vehicle` and its tyre."""
-        setup = vehicle.setup
-        x_cg, _, z_cg = (float(v) for v in vehicle.mass.centre_of_mass_m)
-        radius = float(vehicle.rear.hardpoints["wheel_center"].position[2])  # loaded radius
-        speeds, force, front, driven = _drive_tables(vehicle, radius)
-        toe, inclination = {}, {}
-        for code, (axle, side) in zip(CORNER_KEYS, _corners(), strict=True):
-            settings = setup.axle(axle)
-            toe[code] = settings.static_toe_rad
-            inclination[code] = inclination_from_camber(settings.static_camber_rad, side)
-        return cls(
-            mass_kg=vehicle.mass.total_mass_kg,
-            yaw_inertia_kg_m2=float(vehicle.mass.inertia_kg_m2[2, 2]),
-            cg_height_m=z_cg,
-            x_front_m=vehicle.front.axle_x_m - x_cg,
-            x_rear_m=vehicle.rear.axle_x_m - x_cg,
-            half_track_front_m=0.5 * vehicle.front.track_m,
-            half_track_rear_m=0.5 * vehicle.rear.track_m,
-            half_width_m=0.5 * max(vehicle.front.track_m, vehicle.rear.track_m) + 0.5 * tyre.width,
-            wheel_radius_m=radius,
-            brake_balance_front=setup.brake_balance_front,
-            max_brake_force_n=vehicle.brakes.max_total_torque_nm / radius,
-            drive_speeds_m_per_s=speeds,
-            drive_forces_n=force,
-            rotating_front_kg=front,
-            rotating_driven_kg=driven,
-            max_steer_rad=max_steer_angle(vehicle),
-            rolling_resistance=float(tyre.coefficients["QSY1"]),
-            toe_rad=toe,
-            inclination_rad=inclination,
-            pressure_front_pa=setup.front.tyre_pressure_pa,
-            pressure_rear_pa=setup.rear.tyre_pressure_pa,
-            air_density_kg_per_m3=vehicle.aero.air_density_kg_per_m3,
-        )
-
-    def corner_position(self, code: str) -> tuple[float, float]:
-        """Contact-patch position ``(x, y)`` of a corner from the centre of mass, m."""
-        front = code[0] == "f"
-        x = self.x_front_m if front else self.x_rear_m
-        half = self.half_track_front_m if front else self.half_track_rear_m
-        return x, half if code[1] == "l" else -half
-
-
-def _corners():
-    from fsae_mbs.vehicle import CORNERS
-
-    return CORNERS
-
-
-def _drive_tables(vehicle, radius_m: float):
-    """Speeds, drive force and rotating masses of the lap room's drive model, smoothed.
-
-    The gear steps make the tables piecewise; a Gaussian average over
-    :data:`DRIVE_SMOOTHING_M_PER_S` makes them smooth enough for a cubic B-spline (no
-    ringing at the steps), which IPOPT needs twice differentiable.
-    """
-    from fsae_mbs.reduced.vehicle_model import Drive
-
-    drive = Drive(vehicle.powertrain, radius_m, vehicle.mass.wheel_spin_inertia_kg_m2)
-    fine = np.arange(-10.0, 60.0, 0.05)
-    speeds = np.arange(0.0, 50.01, 0.5)
-    kernel = np.exp(-0.5 * ((speeds[:, None] - fine[None, :]) / DRIVE_SMOOTHING_M_PER_S) ** 2)
-    kernel /= kernel.sum(axis=1, keepdims=True)
-    clipped = np.clip(fine, 0.0, None)
-    front, driven = drive.rotating_masses_kg(clipped)
-    return speeds, kernel @ drive.force_n(clipped), kernel @ front, kernel @ driven
-
-
-def max_steer_angle(vehicle) -> float:
-    """Front road-wheel angle at full rack travel, rad (small-angle steering-arm estimate).
-
-    The steering arm is the longitudinal distance from the wheel centre to the outer
-    tie-rod point; rack travel over arm is the road-wheel angle, capped by the
-    steering-wheel limit times the same ratio.
-    """
-    points = vehicle.front.points("right")
-    arm = abs(float(points["tierod_outer"][0] - points["wheel_center"][0]))
-    steering = vehicle.steering
-    by_rack = steering.rack_travel_limit_m / arm
-    by_wheel = (
-        steering.steering_wheel_limit_rad * steering.rack_travel_per_steering_wheel_m_per_rad / arm
-    )
-    return float(min(by_rack, by_wheel))
 
 
 @dataclass(frozen=True)
@@ -278,18 +123,21 @@ CHANNEL_NAMES = (
 
 
 def build_model(
-    car: OcpCar, tyre, metamodels: dict, aero_map, max_slip_angle_rad: float = 0.25
+    car: DoubleTrackCar, tyre, metamodels: dict, aero_map, max_slip_angle_rad: float = 0.25
 ) -> ModelFunctions:
     """Build the model functions of the OCP.
 
     Parameters
     ----------
-    car : OcpCar
-    tyre : Pac2002Tyre
-        The tyre, road friction already applied (``with_road_friction``).
+    car : DoubleTrackCar
+    tyre : TyreForces
+        The tyre's CasADi forces (:class:`~fsae_mbs.ocp.car.TyreForces`), road friction
+        already applied.
     metamodels : dict
-        ``{"front": AxleMetaModel, "rear": AxleMetaModel}``.
+        ``{"front": ..., "rear": ...}``: ride height and roll of each axle
+        (:class:`~fsae_mbs.ocp.metamodel.AxleMetaModel`).
     aero_map : AeroMap
+        Or any object with its ``coefficients`` and ``minimum_drop_*_m``.
     max_slip_angle_rad : float
         Bound of every tyre's slip angle, rad (see the module doc).
     """
@@ -313,7 +161,9 @@ def build_model(
     return ModelFunctions(node, channels)
 
 
-def _equations(car: OcpCar, tyre, metamodels, aero_map, x, u, p, curvature, max_alpha) -> dict:
+def _equations(
+    car: DoubleTrackCar, tyre, metamodels, aero_map, x, u, p, curvature, max_alpha
+) -> dict:
     n, xi, vx, vy, r = ca.vertsplit(x)
     delta, fx_cmd, kappa_f, kappa_r, *fz_list = ca.vertsplit(u)
     dh_f, dh_r, dk_f, dk_r = ca.vertsplit(p)
@@ -355,16 +205,13 @@ def _equations(car: OcpCar, tyre, metamodels, aero_map, x, u, p, curvature, max_
         u_w = u_c * ca.cos(steer) + v_c * ca.sin(steer)
         v_w = -u_c * ca.sin(steer) + v_c * ca.cos(steer)
         alpha = ca.atan2(v_w, u_w)
-        fxw, fyw = combined_forces(
-            tyre.coefficients,
+        fxw, fyw = tyre.forces(
             fz[code],
             kappa_f if front else kappa_r,
             alpha,
             car.inclination_rad[code],
             u_w,
-            pressure=car.pressure_front_pa if front else car.pressure_rear_pa,
-            mf61=tyre.fittyp == 61,
-            mirrored=tyre.mirrored,
+            car.pressure_front_pa if front else car.pressure_rear_pa,
         )
         wheel_fx[code] = fxw
         body_fx[code] = fxw * ca.cos(steer) - fyw * ca.sin(steer)
@@ -436,13 +283,13 @@ def _equations(car: OcpCar, tyre, metamodels, aero_map, x, u, p, curvature, max_
     return out
 
 
-def _static_ride_height(car: OcpCar, meta, axle: str) -> float:
+def _static_ride_height(car: DoubleTrackCar, meta, axle: str) -> float:
     """Meta-model ride height at the static corner loads and baseline stiffness, m."""
     share = -car.x_rear_m if axle == "front" else car.x_front_m
     corner = 0.5 * car.mass_kg * car.gravity_m_per_s2 * share / (car.x_front_m - car.x_rear_m)
     return float(meta.ride_height(corner, corner, meta.baseline_stiffness_n_per_m))
 
 
-def _speed_table(car: OcpCar, name: str, values: np.ndarray) -> ca.Function:
+def _speed_table(car: DoubleTrackCar, name: str, values: np.ndarray) -> ca.Function:
     """Cubic B-spline of a table over ``car.drive_speeds_m_per_s``."""
     return ca.interpolant(name, "bspline", [car.drive_speeds_m_per_s.tolist()], values.tolist())

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.reduced.ocp_model import CORNER_KEYS
+from fsae_mbs.ocp.car import CORNER_KEYS
 from fsae_mbs.units import KPH
 
 #: File names written by :func:`write_plots`.
@@ -49,6 +49,12 @@ def write_plots(result, track, out_dir: str | Path, quasi_static=None) -> list[P
         figure.tight_layout()
         written.append(save(figure, folder / name))
     return written
+
+
+def write_outcome_plots(result, track, quasi_static, outcome, folder) -> list[Path]:
+    """The plot writer of an OCP :class:`~fsae_mbs.result.Outcome` (``run_ocp`` binds the
+    first three arguments with :func:`functools.partial`; ``outcome`` is not read)."""
+    return write_plots(result, track, folder, quasi_static)
 
 
 def _title(result) -> str:

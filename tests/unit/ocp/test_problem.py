@@ -19,21 +19,20 @@ pytest.importorskip("casadi")
 
 from fsae_mbs.errors import InputError  # noqa: E402
 from fsae_mbs.io.vehicle_toml import load_vehicle  # noqa: E402
-from fsae_mbs.reduced.lapsim import simulate_lap  # noqa: E402
-from fsae_mbs.reduced.ocp import (  # noqa: E402
+from fsae_mbs.lapsim.lap import simulate_lap  # noqa: E402
+from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels  # noqa: E402
+from fsae_mbs.ocp.problem import (  # noqa: E402
     PARAMETER_KEYS,
     MinimumLapTimeProblem,
     OcpSettings,
     OcpSolveError,
     StaticParameterBounds,
-    fit_metamodels,
     solve_min_lap_time,
 )
-from fsae_mbs.reduced.track import Track, load_track  # noqa: E402
-from fsae_mbs.tyre.pac2002 import Pac2002Tyre  # noqa: E402
+from fsae_mbs.track import Track, load_track  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +49,7 @@ def models(vehicle):
 def _circle_problem(vehicle, models, radius=15.0, left=True, **settings):
     track = Track.circle(radius, step_m=1.0, left=left, half_width_m=0.75)
     return MinimumLapTimeProblem(
-        vehicle, track, OcpSettings(step_m=2.0, **settings), metamodels=models
+        car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=2.0, **settings)
     )
 
 
@@ -112,7 +111,9 @@ def test_infeasible_bounds_are_reported(vehicle, models):
 def test_track_narrower_than_the_car_is_an_input_error(vehicle, models):
     track = Track.circle(15.0, step_m=1.0, half_width_m=0.5)  # the car is about 1.34 m wide
     with pytest.raises(InputError, match="narrower than the car"):
-        MinimumLapTimeProblem(vehicle, track, OcpSettings(step_m=2.0), metamodels=models)
+        MinimumLapTimeProblem(
+            car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=2.0)
+        )
 
 
 def test_unknown_free_group_is_an_input_error(vehicle, models):
@@ -122,10 +123,10 @@ def test_unknown_free_group_is_an_input_error(vehicle, models):
 
 @pytest.fixture(scope="module")
 def fsg(vehicle, models):
-    if not FSG.is_file():
-        pytest.skip(f"shared track {FSG} not present (shared/ is a sibling of the repo)")
     track = load_track(FSG, step_m=1.0)
-    problem = MinimumLapTimeProblem(vehicle, track, OcpSettings(step_m=2.0), metamodels=models)
+    problem = MinimumLapTimeProblem(
+        car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=2.0)
+    )
     quasi_static = simulate_lap(vehicle, problem.track)
     baseline = problem.solve(initial_guess=quasi_static)
     return problem, quasi_static, baseline
@@ -159,7 +160,7 @@ def test_fsg_tyres_stay_within_what_the_tyre_can_give(fsg, vehicle):
     tyre gives at its load anywhere on a combined-slip grid (1 % for the grid), and the
     car's acceleration is within the best friction of four such tyres."""
     problem, _, baseline = fsg
-    tyre = Pac2002Tyre.from_tir(vehicle.tyre_file).with_road_friction(problem.vehicle.road_friction)
+    tyre = vehicle.tyre.with_road_friction(problem.car_model.road_friction)
     load_grid = np.linspace(50.0, 3000.0, 30)
     friction = _combined_friction(tyre, load_grid)
     for code in ("fl", "fr", "rl", "rr"):
@@ -198,7 +199,9 @@ def test_open_straight_matches_the_quasi_static_acceleration(vehicle, models):
     force and rotating inertia (the lap room's drive model), so the times agree closely;
     the quasi-static run also loses the gear-shift torque cuts, so it is not faster."""
     track = Track.straight(120.0, step_m=1.0, half_width_m=1.5)
-    problem = MinimumLapTimeProblem(vehicle, track, OcpSettings(step_m=2.0), metamodels=models)
+    problem = MinimumLapTimeProblem(
+        car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=2.0)
+    )
     quasi_static = simulate_lap(vehicle, problem.track, start_speed_m_per_s=10.0)
     result = problem.solve(initial_guess=quasi_static, start_speed_m_per_s=10.0)
     assert result.success, result.message

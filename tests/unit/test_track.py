@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.reduced import Track, load_track
+from fsae_mbs.track import Track, load_track
 
-SHARED = Path(__file__).resolve().parents[3] / ".." / "shared" / "reference" / "tracks"
-FSG = SHARED / "amz_fssim_FSG_centreline.csv"
+TRACK_DATA = Path(__file__).resolve().parents[1] / "data" / "tracks"
+FSG = TRACK_DATA / "amz_fssim_FSG_centreline.csv"
 HEADER = "# x_m,y_m,w_tr_right_m,w_tr_left_m"
 
 
@@ -115,9 +115,8 @@ def test_heading_agrees_with_positions_and_curvature():
 
 
 def test_fsg_centreline_loads():
-    """Shared reference: 308 points 1 m apart, 307.9 m lap (tracks/README.md), clockwise."""
-    if not FSG.is_file():
-        pytest.skip(f"shared reference track not found: {FSG}")
+    """The FSG centreline (tests/data/tracks): 308 points 1 m apart, 307.9 m lap
+    (tracks/README.md), clockwise."""
     track = load_track(FSG)
     assert track.closed
     assert track.length_m == pytest.approx(307.9, abs=0.5)

@@ -9,13 +9,14 @@ import pytest
 
 from fsae_mbs import load_vehicle
 from fsae_mbs.kinematics import axle_metrics
-from fsae_mbs.reduced import GGVEnvelope, QuasiStaticCar, Track, load_track, simulate_lap
-from fsae_mbs.reduced.vehicle_model import SuspensionSummary
+from fsae_mbs.lapsim import GGVEnvelope, QuasiStaticCar, simulate_lap
+from fsae_mbs.lapsim.suspension import SuspensionSummary
+from fsae_mbs.track import Track, load_track
 from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.units import RPM, G
 
 REPO = Path(__file__).resolve().parents[3]
-FSG = REPO / ".." / "shared" / "reference" / "tracks" / "amz_fssim_FSG_centreline.csv"
+FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 AUTOCROSS = REPO / "tracks" / "fsae_autocross.csv"
 
 
@@ -124,9 +125,7 @@ def test_launch_and_gearing(car):
 
 # -- laps ----------------------------------------------------------------------------------
 def test_fsg_centreline_laps(envelope):
-    """The shared FSG centreline: a periodic lap inside the envelope at every point."""
-    if not FSG.is_file():
-        pytest.skip(f"shared reference track not found: {FSG}")
+    """The FSG centreline (tests/data/tracks): a periodic lap inside the envelope at every point."""
     result = simulate_lap(envelope, load_track(FSG))
     check_inside_envelope(result)
     assert result.speed_m_per_s.min() > 5.0

@@ -6,7 +6,7 @@ about +x (right side down, as in a left turn). Camber follows the car's conventi
 (positive with the wheel top outboard, set-up files likewise); the tyre receives the ISO
 inclination from :func:`fsae_mbs.tyre.axes.inclination_from_camber`.
 
-Load transfer (methods.md section 6), per axle of track t:
+Load transfer (docs/procedures.md, "Quasi-static lap simulation"), per axle of track t:
 geometric ``m ay (share) h_rc / t`` through the roll centre, elastic
 ``(K_axle / K_total) m ay (h_cg - h_roll_axis) / t`` through the springs and anti-roll
 bars, longitudinal ``(m ax h_cg + D h_drag) / L``, aerodynamic downforce split by the
@@ -25,120 +25,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.lapsim.suspension import SuspensionSummary
 from fsae_mbs.units import RPM, G
 from fsae_mbs.vehicle import CORNERS, Aero, Brakes, Powertrain, Vehicle
 
 
-# -- suspension summary ------------------------------------------------------------------
-@dataclass(frozen=True, eq=False)
-class AxleSummary:
-    """What the lap model needs of one axle's suspension, at the set-up in force.
-
-    Attributes
-    ----------
-    track_m : float
-        Track width, m.
-    roll_centre_height_m : float
-        Kinematic roll-centre height above the ground, m.
-    wheel_rate_n_per_m : float
-        Vertical rate of one wheel from its spring (anti-roll bar excluded), N/m.
-    roll_stiffness_nm_per_rad : float
-        Roll stiffness of the axle, springs plus anti-roll bar, N m/rad.
-    static_camber_rad : float
-        Set-up static camber, rad (car convention: + top outboard).
-    bump_travel_m, bump_camber_change_rad : ndarray
-        Camber change of a wheel (car convention, either side) against its wheel travel
-        (+ bump), chassis fixed.
-    roll_angle_rad, roll_camber_change_left_rad : ndarray
-        Camber change of the LEFT wheel (car convention) against body roll (+ right side
-        down), wheels on the ground; the right wheel follows by symmetry.
-    """
-
-    track_m: float
-    roll_centre_height_m: float
-    wheel_rate_n_per_m: float
-    roll_stiffness_nm_per_rad: float
-    static_camber_rad: float
-    bump_travel_m: np.ndarray
-    bump_camber_change_rad: np.ndarray
-    roll_angle_rad: np.ndarray
-    roll_camber_change_left_rad: np.ndarray
-
-    @classmethod
-    def linear(
-        cls,
-        track_m: float,
-        roll_centre_height_m: float,
-        wheel_rate_n_per_m: float,
-        roll_stiffness_nm_per_rad: float,
-        static_camber_rad: float = 0.0,
-        camber_per_bump_rad_per_m: float = 0.0,
-        left_camber_per_roll: float = 0.0,
-    ) -> AxleSummary:
-        """An axle with constant camber gains (for tests and hand studies).
-
-        ``left_camber_per_roll`` is d(camber of the left wheel)/d(roll), rad/rad.
-        """
-        travel = np.array([-0.1, 0.1])
-        roll = np.array([-0.2, 0.2])
-        return cls(
-            track_m,
-            roll_centre_height_m,
-            wheel_rate_n_per_m,
-            roll_stiffness_nm_per_rad,
-            static_camber_rad,
-            travel,
-            camber_per_bump_rad_per_m * travel,
-            roll,
-            left_camber_per_roll * roll,
-        )
-
-    def camber_rad(self, side: str, travel_m, roll_rad) -> np.ndarray:
-        """Camber of the wheel on ``side`` (car convention), rad.
-
-        Parameters
-        ----------
-        side : {'left', 'right'}
-        travel_m : array_like
-            Wheel travel from heave and pitch (+ bump), m.
-        roll_rad : array_like
-            Body roll, rad (+ right side down).
-        """
-        mirror = 1.0 if side == "left" else -1.0
-        bump = np.interp(travel_m, self.bump_travel_m, self.bump_camber_change_rad)
-        roll = np.interp(
-            mirror * np.asarray(roll_rad), self.roll_angle_rad, self.roll_camber_change_left_rad
-        )
-        return self.static_camber_rad + bump + roll
-
-
-@dataclass(frozen=True)
-class SuspensionSummary:
-    """Both axles' :class:`AxleSummary`."""
-
-    front: AxleSummary
-    rear: AxleSummary
-
-    def axle(self, axle: str) -> AxleSummary:
-        """The summary of ``"front"`` or ``"rear"``."""
-        return {"front": self.front, "rear": self.rear}[axle]
-
-    @classmethod
-    def from_vehicle(cls, vehicle: Vehicle) -> SuspensionSummary:
-        """Roll centres, rates, roll stiffness and camber curves from the kinematics.
-
-        The one place the lap model reads :mod:`fsae_mbs.kinematics`; the set-up's static
-        camber, springs and anti-roll lever come in through ``vehicle.setup``.
-        """
-        from fsae_mbs.reduced import suspension_link
-
-        return cls(
-            front=suspension_link.axle_summary(vehicle, "front"),
-            rear=suspension_link.axle_summary(vehicle, "rear"),
-        )
-
-
-# -- drive -------------------------------------------------------------------------------
 @dataclass(frozen=True, eq=False)
 class Drive:
     """Full-throttle drive force at the rear wheels against road speed.
@@ -148,7 +39,7 @@ class Drive:
     except in first gear below the launch speed, where the clutch slips with the engine held
     at ``launch_speed_rpm`` (as the events' driver launches). The clutch dump of a standing
     start, with the energy of the engine's flywheel, is modelled by the lap simulation
-    (:func:`fsae_mbs.reduced.lapsim.simulate_lap`, ``launch``).
+    (:func:`fsae_mbs.lapsim.lap.simulate_lap`, ``launch``).
 
     Rotating inertia: the wheels' spin inertia and the engine's (reflected through the
     gear ratio squared and the driveline efficiency; none while the clutch slips) act as
@@ -317,9 +208,7 @@ class QuasiStaticCar:
                 f"road friction must be positive, got {road_friction}", key="road_friction"
             )
         if tyre is None:
-            from fsae_mbs.tyre import Pac2002Tyre
-
-            tyre = Pac2002Tyre.from_tir(vehicle.tyre_file)
+            tyre = vehicle.tyre
         tyres = _mounted_tyres(tyre, road_friction)
         x_cg, _, z_cg = (float(v) for v in vehicle.mass.centre_of_mass_m)
         radius = float(vehicle.rear.hardpoints["wheel_center"].position[2])

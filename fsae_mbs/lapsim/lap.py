@@ -4,8 +4,8 @@ Frame: along the track (arc length s); ``ax`` along the path, ``ay = v^2 kappa``
 positive in a left turn (ISO 8855 vehicle axes). SI units inside; the summary and the
 channels carry their units in their names.
 
-Method (methods.md section 6): the cornering limit at every point solves
-``v^2 |kappa| = ay_max(v)`` on the g-g-v envelope; a forward pass limited by traction,
+Method (docs/procedures.md, "Quasi-static lap simulation"): the cornering limit at every
+point solves ``v^2 |kappa| = ay_max(v)`` on the g-g-v envelope; a forward pass limited by traction,
 power and gear shifts and a backward pass limited by braking integrate
 ``v^2 = u^2 + 2 a s`` between points (a trapezoidal predictor-corrector in ``a``), and
 the speed is their point-wise minimum. A closed lap starts both passes at its slowest
@@ -22,15 +22,18 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.errors import InputError, SimulationError
-from fsae_mbs.reduced.envelope import GGVEnvelope, build_envelope
-from fsae_mbs.reduced.track import Track
-from fsae_mbs.reduced.vehicle_model import QuasiStaticCar
+from fsae_mbs.lapsim.car import QuasiStaticCar
+from fsae_mbs.lapsim.envelope import GGVEnvelope, build_envelope
+from fsae_mbs.result import Outcome, Result, Status
+from fsae_mbs.track import Track
 from fsae_mbs.units import KPH, RPM, G
 from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 
 DOWNSHIFT_HYSTERESIS = 0.97  #: speed ratio below the last upshift before a downshift
 #: Why the speed is what it is at a point (the ``limit`` channel).
 LIMIT_CODES = {"cornering": 0, "acceleration": 1, "braking": 2}
+#: Speeds of the g-g boundaries an outcome carries, as fractions of the lap's top speed.
+GG_SPEED_FRACTIONS = (0.25, 0.5, 0.75, 1.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -187,6 +190,84 @@ def simulate_lap(
         envelope,
         time.perf_counter() - start,
     )
+
+
+def run_lap(vehicle, track: Track, road_friction: float | None = None, **options) -> Outcome:
+    """The quasi-static lap of ``vehicle`` on ``track`` as an :class:`~fsae_mbs.result.Outcome`.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The car with its set-up; its tyre is ``vehicle.tyre`` (read once at load).
+    track : Track
+    road_friction : float, optional
+        Road friction scale (1.0 the tyre's test surface); default the vehicle's road.
+    **options
+        Passed to :func:`simulate_lap` (start and end speeds, launch).
+
+    Returns
+    -------
+    Outcome
+        ``"lap"``: passed with the lap time as reason, or error (the car cannot move)
+        with the message; summary :meth:`LapResult.summary`; channels ``"lap"`` (every
+        point, :func:`lap_channels`) and ``"gg_envelope"`` (:func:`gg_boundaries`); plots
+        :func:`fsae_mbs.lapsim.plots.write_lap_plots`.
+    """
+    from fsae_mbs.lapsim.plots import write_lap_plots
+
+    vehicle = vehicle.on_road(road_friction)
+    envelope = GGVEnvelope.build(QuasiStaticCar.from_vehicle(vehicle, tyre=vehicle.tyre))
+    try:
+        result = simulate_lap(envelope, track, **options)
+    except SimulationError as error:
+        summary = {
+            "track": track.name,
+            "vehicle": vehicle.name,
+            "setup": vehicle.setup.name,
+            "road_friction": vehicle.road_friction,
+        }
+        return Outcome.for_vehicle("lap", vehicle, Status.ERROR, str(error), summary=summary)
+    return Outcome.for_vehicle(
+        "lap",
+        vehicle,
+        Status.PASSED,
+        f"lap {result.lap_time_s:.3f} s",
+        summary=result.summary(),
+        channels={"lap": lap_channels(result), "gg_envelope": gg_boundaries(result)},
+        plots=write_lap_plots,
+    )
+
+
+def lap_channels(result: LapResult) -> Result:
+    """Every point of a lap as one :class:`~fsae_mbs.result.Result`: ``s_m``, ``time_s``,
+    ``speed_m_per_s``, ``ax_m_per_s2``, ``ay_m_per_s2`` and :attr:`LapResult.channels`;
+    metadata: track, vehicle, lap time and the sector edges (m)."""
+    channels = {
+        "s_m": result.s_m,
+        "time_s": result.time_s,
+        "speed_m_per_s": result.speed_m_per_s,
+        "ax_m_per_s2": result.ax_m_per_s2,
+        "ay_m_per_s2": result.ay_m_per_s2,
+        **result.channels,
+    }
+    metadata = {
+        "track": result.track.name,
+        "vehicle": result.envelope.car.name,
+        "lap_time_s": result.lap_time_s,
+        "sector_edges_m": [float(s) for s in result.track.sector_edges_m],
+    }
+    return Result(channels, metadata)
+
+
+def gg_boundaries(result: LapResult) -> Result:
+    """The envelope's g-g boundary at :data:`GG_SPEED_FRACTIONS` of the lap's top speed:
+    channels ``ay_<i>_m_per_s2`` and ``ax_<i>_m_per_s2`` (ISO 8855, m/s^2), their speeds
+    in the metadata (``speeds_m_per_s``)."""
+    speeds = [f * float(result.speed_m_per_s.max()) for f in GG_SPEED_FRACTIONS]
+    channels = {}
+    for i, speed in enumerate(speeds):
+        channels[f"ay_{i}_m_per_s2"], channels[f"ax_{i}_m_per_s2"] = result.envelope.boundary(speed)
+    return Result(channels, {"speeds_m_per_s": speeds})
 
 
 def steady_state_cornering_speed(model, radius_m: float, left: bool = True) -> float:

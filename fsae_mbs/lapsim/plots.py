@@ -2,6 +2,9 @@
 
 Frame: distance along the track; accelerations in ISO 8855 vehicle axes (ay > 0 left),
 shown in g; the map in the track's ground frame. Matplotlib (Agg backend, files only).
+The plots draw from the lap's channel sets (:func:`fsae_mbs.lapsim.lap.lap_channels` and
+:func:`~fsae_mbs.lapsim.lap.gg_boundaries`), so an :class:`~fsae_mbs.result.Outcome`
+re-plots without the lap model.
 """
 
 from __future__ import annotations
@@ -14,26 +17,32 @@ from fsae_mbs.units import KPH, G
 from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 
 
-def plot_lap(result, out_dir: str | Path) -> list[Path]:
-    """Write the lap plots as PNG files into ``out_dir`` (created if needed).
-
-    Parameters
-    ----------
-    result : LapResult
-    out_dir : path-like
+def write_lap_plots(outcome, folder: str | Path) -> list[Path]:
+    """The plot writer of a lap :class:`~fsae_mbs.result.Outcome` (from ``run_lap``).
 
     Returns
     -------
     list of Path
-        The files written.
+        The PNG files written into ``folder``.
     """
+    return _write(outcome.channels["lap"], outcome.channels["gg_envelope"], folder)
+
+
+def plot_lap(result, out_dir: str | Path) -> list[Path]:
+    """Write the plots of a :class:`~fsae_mbs.lapsim.lap.LapResult` as PNG files into
+    ``out_dir`` (created if needed); returns the files written."""
+    from fsae_mbs.lapsim.lap import gg_boundaries, lap_channels
+
+    return _write(lap_channels(result), gg_boundaries(result), out_dir)
+
+
+def _write(lap, gg, out_dir) -> list[Path]:
     from fsae_mbs.report.figures import pyplot, save
 
     plt = pyplot()
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    stem = _safe(result.track.name)
+    stem = _safe(lap.metadata["track"])
     written = []
     for name, draw in (
         ("speed", _speed),
@@ -41,23 +50,24 @@ def plot_lap(result, out_dir: str | Path) -> list[Path]:
         ("map", _map),
         ("tyres", _tyres),
     ):
-        written.append(save(draw(plt, result), out / f"{stem}_{name}.png"))
+        written.append(save(draw(plt, lap, gg), out / f"{stem}_{name}.png"))
     return written
 
 
-def _speed(plt, result):
+def _speed(plt, lap, _):
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
-    s = result.s_m
-    top.plot(s, result.speed_m_per_s / KPH, label="speed")
-    limit = np.minimum(result.channels["cornering_limit_m_per_s"], result.speed_m_per_s.max() * 1.3)
+    s, speed = lap["s_m"], lap["speed_m_per_s"]
+    top.plot(s, speed / KPH, label="speed")
+    limit = np.minimum(lap["cornering_limit_m_per_s"], speed.max() * 1.3)
     top.plot(s, limit / KPH, lw=0.6, ls="--", label="cornering limit")
-    for edge in result.track.sector_edges_m[1:-1]:
+    for edge in lap.metadata["sector_edges_m"][1:-1]:
         top.axvline(edge, color="grey", lw=0.5)
     top.set_ylabel("speed (km/h)")
-    top.set_title(f"{result.envelope.car.name} on {result.track.name}: {result.lap_time_s:.3f} s")
+    meta = lap.metadata
+    top.set_title(f"{meta['vehicle']} on {meta['track']}: {meta['lap_time_s']:.3f} s")
     top.legend(loc="lower right")
-    bottom.plot(s, result.ax_m_per_s2 / G, label="ax")
-    bottom.plot(s, result.ay_m_per_s2 / G, label="ay")
+    bottom.plot(s, lap["ax_m_per_s2"] / G, label="ax")
+    bottom.plot(s, lap["ay_m_per_s2"] / G, label="ay")
     bottom.set_xlabel("distance (m)")
     bottom.set_ylabel("acceleration (g)")
     bottom.legend(loc="lower right")
@@ -65,18 +75,16 @@ def _speed(plt, result):
     return figure
 
 
-def _gg(plt, result):
+def _gg(plt, lap, gg):
     figure, axes = plt.subplots(figsize=(6, 6))
-    envelope = result.envelope
-    speeds = np.linspace(0.25, 1.0, 4) * result.speed_m_per_s.max()
-    for speed in speeds:
-        ay, ax = envelope.boundary(speed)
+    for i, speed in enumerate(gg.metadata["speeds_m_per_s"]):
+        ay, ax = gg[f"ay_{i}_m_per_s2"], gg[f"ax_{i}_m_per_s2"]
         axes.plot(ay / G, ax / G, lw=0.8, label=f"envelope {speed / KPH:.0f} km/h")
     points = axes.scatter(
-        result.ay_m_per_s2 / G,
-        result.ax_m_per_s2 / G,
+        lap["ay_m_per_s2"] / G,
+        lap["ax_m_per_s2"] / G,
         s=3,
-        c=result.speed_m_per_s / KPH,
+        c=lap["speed_m_per_s"] / KPH,
         cmap="viridis",
     )
     figure.colorbar(points, label="speed (km/h)")
@@ -89,31 +97,31 @@ def _gg(plt, result):
     return figure
 
 
-def _map(plt, result):
+def _map(plt, lap, _):
     figure, axes = plt.subplots(figsize=(7, 6))
     points = axes.scatter(
-        result.channels["x_m"],
-        result.channels["y_m"],
+        lap["x_m"],
+        lap["y_m"],
         s=4,
-        c=result.speed_m_per_s / KPH,
+        c=lap["speed_m_per_s"] / KPH,
         cmap="plasma",
     )
-    axes.plot(result.channels["x_m"][:1], result.channels["y_m"][:1], "k>", ms=8)
+    axes.plot(lap["x_m"][:1], lap["y_m"][:1], "k>", ms=8)
     figure.colorbar(points, label="speed (km/h)")
     axes.set_aspect("equal")
     axes.set_xlabel("x (m)")
     axes.set_ylabel("y (m)")
-    axes.set_title(result.track.name)
+    axes.set_title(lap.metadata["track"])
     figure.tight_layout()
     return figure
 
 
-def _tyres(plt, result):
+def _tyres(plt, lap, _):
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     for corner in CORNERS:
         code = CORNER_CODES[corner]
-        top.plot(result.s_m, result.channels[f"fz_{code}_n"], lw=0.8, label=code)
-        bottom.plot(result.s_m, result.channels[f"camber_{code}_deg"], lw=0.8, label=code)
+        top.plot(lap["s_m"], lap[f"fz_{code}_n"], lw=0.8, label=code)
+        bottom.plot(lap["s_m"], lap[f"camber_{code}_deg"], lw=0.8, label=code)
     top.set_ylabel("vertical load (N)")
     bottom.set_ylabel("camber (deg, + top out)")
     bottom.set_xlabel("distance (m)")

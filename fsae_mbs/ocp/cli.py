@@ -1,0 +1,71 @@
+"""``fsae-mbs ocp``: minimum-lap-time optimal control from the command line.
+
+Only argparse is imported at module level (the ``fsae-mbs`` rule); CasADi and the models
+load inside the handler (:mod:`fsae_mbs.ocp.command`). Frame and units: as
+:mod:`fsae_mbs.ocp.problem`; the report's keys carry their units.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from fsae_mbs.lapsim.cli import add_common_arguments, common_arguments
+
+FREE_CHOICES = ("ride_height", "spring_rate")
+
+
+def register(subparsers) -> None:
+    """Add the ``ocp`` subcommand to the ``fsae-mbs`` parser."""
+    parser = subparsers.add_parser(
+        "ocp",
+        help="minimum-lap-time optimal control (racing line, controls, set-up offsets)",
+        description=(
+            "Minimum-lap-time optimal control of a curvilinear double-track model with "
+            "PAC2002 tyres, a quadratic suspension meta-model and the vehicle's aero map, "
+            "solved by CasADi/IPOPT. With --free, ride-height and/or spring-rate offsets "
+            "are optimised together with the trajectory and the gain against the set-up's "
+            "own values is reported."
+        ),
+    )
+    add_common_arguments(parser, step_m=1.0, step_help="grid step along the track")
+    parser.add_argument(
+        "--free",
+        metavar="LIST",
+        default="",
+        help="comma-separated static parameters to optimise: ride_height, spring_rate",
+    )
+    parser.add_argument(
+        "--scheme",
+        choices=("trapezoidal", "radau"),
+        default="trapezoidal",
+        help="collocation scheme (default trapezoidal)",
+    )
+    parser.set_defaults(handler=_run)
+
+
+def parse_free(text: str) -> tuple[str, ...]:
+    """The ``--free`` list as a tuple of group names (InputError for an unknown one)."""
+    from fsae_mbs.errors import InputError
+
+    names = tuple(name.strip() for name in text.split(",") if name.strip())
+    for name in names:
+        if name not in FREE_CHOICES:
+            raise InputError(
+                f"unknown free parameter {name!r} (choose from {', '.join(FREE_CHOICES)})",
+                key="--free",
+            )
+    return names
+
+
+def _run(args: argparse.Namespace) -> int:
+    import json
+    import sys
+
+    from fsae_mbs.ocp.command import format_report, run_ocp_command
+
+    report = run_ocp_command(**common_arguments(args), free=args.free, scheme=args.scheme)
+    print(json.dumps(report, indent=2) if args.json else format_report(report))
+    if report["status"] != "passed":
+        print(f"fsae-mbs ocp: {report['reason']}", file=sys.stderr)
+        return 1
+    return 0
