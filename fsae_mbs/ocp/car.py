@@ -43,6 +43,11 @@ class TyreForces(Protocol):
     def with_road_friction(self, factor: float) -> TyreForces:
         """The same tyre on a road of ``factor`` times its test surface's friction."""
 
+    @property
+    def ranges(self) -> dict[str, tuple[float, float]]:
+        """Validity ranges: at least ``"fz"`` (N) and ``"kappa"`` (slip ratio), the bounds
+        of the normal loads and slip ratios of the problem."""
+
 
 @dataclass(frozen=True)
 class Pac2002Forces:
@@ -72,6 +77,10 @@ class Pac2002Forces:
 
     def with_road_friction(self, factor: float) -> Pac2002Forces:
         return Pac2002Forces(self.tyre.with_road_friction(factor))
+
+    @property
+    def ranges(self) -> dict[str, tuple[float, float]]:
+        return self.tyre.ranges
 
 
 @dataclass(frozen=True)
