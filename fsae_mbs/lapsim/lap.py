@@ -24,7 +24,7 @@ import numpy as np
 from fsae_mbs.errors import InputError, SimulationError
 from fsae_mbs.lapsim.car import QuasiStaticCar
 from fsae_mbs.lapsim.envelope import GGVEnvelope, build_envelope
-from fsae_mbs.result import Outcome, Result, Status
+from fsae_mbs.result import Outcome, Status
 from fsae_mbs.track import Track
 from fsae_mbs.units import KPH, RPM, G
 from fsae_mbs.vehicle import CORNER_CODES, CORNERS
@@ -32,8 +32,6 @@ from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 DOWNSHIFT_HYSTERESIS = 0.97  #: speed ratio below the last upshift before a downshift
 #: Why the speed is what it is at a point (the ``limit`` channel).
 LIMIT_CODES = {"cornering": 0, "acceleration": 1, "braking": 2}
-#: Speeds of the g-g boundaries an outcome carries, as fractions of the lap's top speed.
-GG_SPEED_FRACTIONS = (0.25, 0.5, 0.75, 1.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -210,9 +208,11 @@ def run_lap(vehicle, track: Track, road_friction: float | None = None, **options
     Outcome
         ``"lap"``: passed with the lap time as reason, or error (the car cannot move)
         with the message; summary :meth:`LapResult.summary`; channels ``"lap"`` (every
-        point, :func:`lap_channels`) and ``"gg_envelope"`` (:func:`gg_boundaries`); plots
+        point, :func:`~fsae_mbs.lapsim.channels.lap_channels`) and ``"gg_envelope"``
+        (:func:`~fsae_mbs.lapsim.channels.gg_boundaries`); plots
         :func:`fsae_mbs.lapsim.plots.write_lap_plots`.
     """
+    from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
     from fsae_mbs.lapsim.plots import write_lap_plots
 
     vehicle = vehicle.on_road(road_friction)
@@ -236,38 +236,6 @@ def run_lap(vehicle, track: Track, road_friction: float | None = None, **options
         channels={"lap": lap_channels(result), "gg_envelope": gg_boundaries(result)},
         plots=write_lap_plots,
     )
-
-
-def lap_channels(result: LapResult) -> Result:
-    """Every point of a lap as one :class:`~fsae_mbs.result.Result`: ``s_m``, ``time_s``,
-    ``speed_m_per_s``, ``ax_m_per_s2``, ``ay_m_per_s2`` and :attr:`LapResult.channels`;
-    metadata: track, vehicle, lap time and the sector edges (m)."""
-    channels = {
-        "s_m": result.s_m,
-        "time_s": result.time_s,
-        "speed_m_per_s": result.speed_m_per_s,
-        "ax_m_per_s2": result.ax_m_per_s2,
-        "ay_m_per_s2": result.ay_m_per_s2,
-        **result.channels,
-    }
-    metadata = {
-        "track": result.track.name,
-        "vehicle": result.envelope.car.name,
-        "lap_time_s": result.lap_time_s,
-        "sector_edges_m": [float(s) for s in result.track.sector_edges_m],
-    }
-    return Result(channels, metadata)
-
-
-def gg_boundaries(result: LapResult) -> Result:
-    """The envelope's g-g boundary at :data:`GG_SPEED_FRACTIONS` of the lap's top speed:
-    channels ``ay_<i>_m_per_s2`` and ``ax_<i>_m_per_s2`` (ISO 8855, m/s^2), their speeds
-    in the metadata (``speeds_m_per_s``)."""
-    speeds = [f * float(result.speed_m_per_s.max()) for f in GG_SPEED_FRACTIONS]
-    channels = {}
-    for i, speed in enumerate(speeds):
-        channels[f"ay_{i}_m_per_s2"], channels[f"ax_{i}_m_per_s2"] = result.envelope.boundary(speed)
-    return Result(channels, {"speeds_m_per_s": speeds})
 
 
 def steady_state_cornering_speed(model, radius_m: float, left: bool = True) -> float:

@@ -2,8 +2,8 @@
 
 Frame: distance along the track; accelerations in ISO 8855 vehicle axes (ay > 0 left),
 shown in g; the map in the track's ground frame. Matplotlib (Agg backend, files only).
-The plots draw from the lap's channel sets (:func:`fsae_mbs.lapsim.lap.lap_channels` and
-:func:`~fsae_mbs.lapsim.lap.gg_boundaries`), so an :class:`~fsae_mbs.result.Outcome`
+The plots draw from the lap's channel sets (:func:`fsae_mbs.lapsim.channels.lap_channels` and
+:func:`~fsae_mbs.lapsim.channels.gg_boundaries`), so an :class:`~fsae_mbs.result.Outcome`
 re-plots without the lap model.
 """
 
@@ -31,7 +31,7 @@ def write_lap_plots(outcome, folder: str | Path) -> list[Path]:
 def plot_lap(result, out_dir: str | Path) -> list[Path]:
     """Write the plots of a :class:`~fsae_mbs.lapsim.lap.LapResult` as PNG files into
     ``out_dir`` (created if needed); returns the files written."""
-    from fsae_mbs.lapsim.lap import gg_boundaries, lap_channels
+    from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
 
     return _write(lap_channels(result), gg_boundaries(result), out_dir)
 

@@ -11,8 +11,6 @@ import argparse
 
 from fsae_mbs.lapsim.cli import add_common_arguments, common_arguments
 
-FREE_CHOICES = ("ride_height", "spring_rate")
-
 
 def register(subparsers) -> None:
     """Add the ``ocp`` subcommand to the ``fsae-mbs`` parser."""
@@ -41,20 +39,6 @@ def register(subparsers) -> None:
         help="collocation scheme (default trapezoidal)",
     )
     parser.set_defaults(handler=_run)
-
-
-def parse_free(text: str) -> tuple[str, ...]:
-    """The ``--free`` list as a tuple of group names (InputError for an unknown one)."""
-    from fsae_mbs.errors import InputError
-
-    names = tuple(name.strip() for name in text.split(",") if name.strip())
-    for name in names:
-        if name not in FREE_CHOICES:
-            raise InputError(
-                f"unknown free parameter {name!r} (choose from {', '.join(FREE_CHOICES)})",
-                key="--free",
-            )
-    return names
 
 
 def _run(args: argparse.Namespace) -> int:

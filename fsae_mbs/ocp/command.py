@@ -12,6 +12,8 @@ import functools
 from fsae_mbs.errors import require_extra
 from fsae_mbs.result import Outcome, Status, vehicle_hashes
 
+#: Parameter groups ``--free`` may name (:data:`fsae_mbs.ocp.problem.FREE_GROUPS`).
+FREE_CHOICES = ("ride_height", "spring_rate")
 #: The figures of one solve in a report (keys of :meth:`OcpResult.summary`).
 SOLVE_KEYS = (
     "success",
@@ -122,7 +124,6 @@ def run_ocp_command(
         the PNG files; the folder also gets the outcome's ``summary.json``.
     """
     from fsae_mbs.io.vehicle_toml import load_vehicle
-    from fsae_mbs.ocp.cli import parse_free
     from fsae_mbs.ocp.problem import OcpSettings
     from fsae_mbs.track import load_track
 
@@ -136,6 +137,20 @@ def run_ocp_command(
         files = outcome.save(plot_dir)
         report["plots"] = [str(path) for path in files if path.suffix == ".png"]
     return report
+
+
+def parse_free(text: str) -> tuple[str, ...]:
+    """The ``--free`` list as a tuple of group names (InputError for an unknown one)."""
+    from fsae_mbs.errors import InputError
+
+    names = tuple(name.strip() for name in text.split(",") if name.strip())
+    for name in names:
+        if name not in FREE_CHOICES:
+            raise InputError(
+                f"unknown free parameter {name!r} (choose from {', '.join(FREE_CHOICES)})",
+                key="--free",
+            )
+    return names
 
 
 def _solve_summary(result) -> dict:

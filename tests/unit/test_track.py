@@ -204,3 +204,18 @@ def test_curvature_table_checks(tmp_path):
     with pytest.raises(InputError, match="repeat the first row") as error:
         load_track(path)
     assert error.value.key == "row 5"
+
+
+def test_track_pickles_with_equal_data_and_hash():
+    """A study sends tracks to worker processes: the round trip keeps every array and the
+    data hash (fsae_mbs.result.data_hash)."""
+    import pickle
+
+    from fsae_mbs.result import data_hash
+
+    track = load_track(FSG, step_m=2.0)
+    copy = pickle.loads(pickle.dumps(track))
+    for name in ("s_m", "x_m", "y_m", "heading_rad", "curvature_1_per_m", "width_left_m"):
+        np.testing.assert_array_equal(getattr(copy, name), getattr(track, name))
+    assert (copy.name, copy.closed, copy.length_m) == (track.name, track.closed, track.length_m)
+    assert data_hash(copy) == data_hash(track)
