@@ -3,7 +3,7 @@
     python benchmarks/bench_lapsim.py
 
 Targets: one lap of a 1 km track at 0.5 m resolution within 50 ms once the envelope is
-built; the envelope within 2 s; the whole ``fsae-mbs lap`` command on the shared FSG
+built; the envelope within 2 s; the whole ``fsae-mbs lap`` command on the FSG
 centreline within 3 s. Also prints the reference car's lap times on the shipped tracks.
 """
 

@@ -1,4 +1,4 @@
-"""Benchmark of the minimum-lap-time optimal control (issue 7) on the shared FSG track.
+"""Benchmark of the minimum-lap-time optimal control (issue 7) on the FSG track.
 
 Run: ``python benchmarks/bench_ocp.py [--schemes] [--solvers]``. One core: the script pins
 itself to CPU 0 and sets the BLAS/OpenMP thread counts to 1 before numpy and CasADi load.

@@ -55,7 +55,7 @@ def envelope_with(vehicle, tyre, values, road_friction=1.0):
 
 # -- the car -------------------------------------------------------------------------------
 def test_car_data_come_from_the_vehicle(vehicle, car):
-    """car.md: 275 kg, centre of mass 50/50 at 250 mm, wheelbase 1.55 m, tracks 1.15/1.10 m."""
+    """The reference car (vehicles/fsae_reference/vehicle.toml): 275 kg, centre of mass 50/50 at 250 mm, wheelbase 1.55 m, tracks 1.15/1.10 m."""
     assert car.mass_kg == 275.0
     assert car.cg_height_m == pytest.approx(0.2499646)
     assert car.cg_to_front_m == pytest.approx(0.775) and car.cg_to_rear_m == pytest.approx(0.775)
@@ -87,7 +87,7 @@ def test_suspension_summary_agrees_with_the_kinematics(vehicle):
 
 
 def test_static_loads_and_equilibrium(car):
-    """At rest the four loads carry the weight, 50/50 (car.md); in any quasi-steady state the
+    """At rest the four loads carry the weight, 50/50 (vehicle.toml); in any quasi-steady state the
     loads carry weight plus downforce and the left-right differences balance the roll
     moment m ay h (geometric plus elastic transfer add up to it)."""
     state = car.corner_states(0.0, 0.0, 0.0)
@@ -202,13 +202,13 @@ def test_circle_speed_matches_the_tyre_limit(envelope):
     result = simulate_lap(envelope, Track.circle(9.125, left=False))
     v = result.speed_m_per_s[0]
     assert v**2 / 9.125 == pytest.approx(envelope.ay_max(v, left=False), rel=1e-6)
-    assert 1.2 * G < v**2 / 9.125 < 3.0 * G  # a slick's grip, not more (methods.md: mu ~2.2-2.5)
+    assert 1.2 * G < v**2 / 9.125 < 3.0 * G  # a slick's grip (mu about 2.2-2.5), not more
 
 
 # -- set-up effects --------------------------------------------------------------------------
 def test_negative_camber_raises_the_cornering_limit(vehicle, tyre, envelope):
     """The outer wheel leans out with body roll (kinematics: roll camber below 1 deg/deg) and
-    the tyre's grip peaks near -1 deg inclination (methods.md s. 5): static negative camber
+    the tyre's grip peaks near -1 deg inclination (the tyre's README): static negative camber
     puts the loaded tyre closer to its best, so ay_max rises."""
     cambered = envelope_with(vehicle, tyre, {"front.static_camber_deg": -1.5,
                                              "rear.static_camber_deg": -1.5})  # fmt: skip
@@ -238,7 +238,7 @@ def test_brake_balance_moves_the_braking_limit(vehicle, tyre):
 
 def test_stiffer_front_roll_moves_load_transfer_forward(vehicle, tyre, car):
     """A longer front anti-roll lever stiffens the front in roll: more of the elastic
-    transfer goes to the front axle (methods.md s. 6)."""
+    transfer goes to the front axle (docs/procedures.md, "Quasi-static lap simulation")."""
     setup = vehicle.setup.with_values({"front.arb_rocker_lever_m": 0.08})
     stiff = QuasiStaticCar.from_vehicle(vehicle.with_setup(setup), tyre=tyre)
     assert (

@@ -1,4 +1,4 @@
-"""The quadratic suspension meta-model (methods.md section 7)."""
+"""The quadratic suspension meta-model (docs/procedures.md, "Minimum-lap-time optimal control")."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from fsae_mbs.ocp.metamodel import TERM_NAMES, fit_axle_metamodel, fit_quadratic
 
 REPO = Path(__file__).resolve().parents[3]
 
-#: Front ride height of the published F1 heave-spring case (methods.md section 9): h_f in
+#: Front ride height of the published F1 heave-spring case (Perantoni and Limebeer): h_f in
 #: mm against Fl, Fr in kN and Kh in kN/m, terms in TERM_NAMES order. Used as a known
 #: quadratic that the fit must recover.
 PUBLISHED_H_F_MM = [
