@@ -55,7 +55,8 @@ def envelope_with(vehicle, tyre, values, road_friction=1.0):
 
 # -- the car -------------------------------------------------------------------------------
 def test_car_data_come_from_the_vehicle(vehicle, car):
-    """The reference car (vehicles/fsae_reference/vehicle.toml): 275 kg, centre of mass 50/50 at 250 mm, wheelbase 1.55 m, tracks 1.15/1.10 m."""
+    """The reference car (vehicles/fsae_reference/vehicle.toml): 275 kg, centre of mass
+    50/50 at 250 mm, wheelbase 1.55 m, tracks 1.15/1.10 m."""
     assert car.mass_kg == 275.0
     assert car.cg_height_m == pytest.approx(0.2499646)
     assert car.cg_to_front_m == pytest.approx(0.775) and car.cg_to_rear_m == pytest.approx(0.775)

@@ -2,8 +2,8 @@
 
 - On a circle the optimal-control speed equals the steady-state limit of the same model.
 - Left and right circles give the same lap (the car is symmetric).
-- On the FSG track (tests/data/tracks) the optimal lap is not slower than the quasi-static lap on the
-  centreline, and no tyre works beyond its own friction peak.
+- On the FSG track (tests/data/tracks) the optimal lap is not slower than the quasi-static
+  lap on the centreline, and no tyre works beyond its own friction peak.
 - Freed set-up parameters never lose time against the set-up, and warm starts help.
 - A solve that fails returns IPOPT's status and the last iterate, never a lap time.
 """
