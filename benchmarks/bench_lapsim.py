@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.reduced import GGVEnvelope, QuasiStaticCar, Track, load_track, simulate_lap
+from fsae_mbs.lapsim import GGVEnvelope, QuasiStaticCar, simulate_lap
+from fsae_mbs.track import Track, load_track
 from fsae_mbs.tyre import Pac2002Tyre
 
 REPO = Path(__file__).resolve().parents[1]
