@@ -1,4 +1,5 @@
-"""``fsae-mbs tyre``: evaluate a ``.tir`` file at one point, or plot its curves.
+"""``fsae-mbs tyre``: evaluate a ``.tir`` file at one point, or plot its curves;
+``fsae-mbs tyre-fit``: fit a ``.tir`` file to the targets of a TOML file.
 
 Inputs in engineering units at the edge (degrees, kPa), converted to SI; outputs in
 ISO-W axes with unit-bearing keys.
@@ -33,6 +34,24 @@ def register(subparsers) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--plot", metavar="DIR", default=None, help="write PNG plots into DIR")
     parser.set_defaults(handler=run)
+    fit = subparsers.add_parser(
+        "tyre-fit",
+        help="fit a PAC2002 tyre file to the targets of a TOML file",
+        description="Fit PAC2002 coefficients with SciPy least squares to the targets of a "
+        "TOML file (fsae_mbs.tyre.fit.load_problem), write the .tir and print the targets "
+        "beside the achieved values.",
+    )
+    fit.add_argument("problem", help="TOML file of fixed and start values and targets")
+    fit.add_argument("--out", default=None, help="the .tir to write (default: its 'output')")
+    fit.add_argument("--no-fit", action="store_true", help="write the start values")
+    fit.set_defaults(handler=run_fit)
+
+
+def run_fit(args: argparse.Namespace) -> int:
+    """Handler of ``fsae-mbs tyre-fit``; returns the exit code."""
+    from fsae_mbs.tyre.fit import execute
+
+    return execute(args)
 
 
 def _point(tyre, args) -> dict[str, float]:

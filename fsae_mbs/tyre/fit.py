@@ -45,7 +45,6 @@ With ``relative_to_pressure_kpa`` a target is the ratio of the quantity at
 
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 import tomllib
@@ -495,9 +494,7 @@ def load_problem(path: str | Path) -> FitProblem:
 
 def report(tyre: Pac2002Tyre, targets: tuple[Target, ...]) -> list[tuple[str, str, str]]:
     """(target in words, target, achieved) rows: a Markdown-ready table."""
-    return [
-        (t.wording or t.quantity, t.describe(), f"{measure(tyre, t):.5g}") for t in targets
-    ]
+    return [(t.wording or t.quantity, t.describe(), f"{measure(tyre, t):.5g}") for t in targets]
 
 
 def run(
@@ -531,15 +528,8 @@ def run(
     return written, rows, result
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """The command-line arguments of the fit (shared by ``fsae-mbs tyre-fit``)."""
-    parser.add_argument("problem", help="TOML file of fixed and start values and targets")
-    parser.add_argument("--out", default=None, help="the .tir to write (default: its 'output')")
-    parser.add_argument("--no-fit", action="store_true", help="write the start values")
-
-
-def execute(args: argparse.Namespace) -> int:
-    """Run the fit of parsed arguments and print the table; returns the exit code."""
+def execute(args) -> int:
+    """Run the fit of parsed arguments (problem, out, no_fit) and print the table."""
     written, rows, result = run(args.problem, args.out, args.no_fit)
     if result is not None:
         print(f"least_squares: {result.message} ({result.evaluations} evaluations)")
@@ -551,17 +541,13 @@ def execute(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m fsae_mbs.tyre.fit PROBLEM.toml [--out FILE.tir] [--no-fit]``."""
-    parser = argparse.ArgumentParser(
-        prog="python -m fsae_mbs.tyre.fit", description=__doc__.splitlines()[0]
-    )
-    add_arguments(parser)
-    args = parser.parse_args(argv)
-    try:
-        return execute(args)
-    except InputError as error:
-        print(f"{parser.prog}: error: {error}", file=sys.stderr)
-        return 2
+    """``python -m fsae_mbs.tyre.fit PROBLEM.toml [--out FILE.tir] [--no-fit]``.
+
+    The same command as ``fsae-mbs tyre-fit`` (:mod:`fsae_mbs.tyre.cli`).
+    """
+    from fsae_mbs.cli import main as fsae_mbs_main
+
+    return fsae_mbs_main(["tyre-fit", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":
