@@ -1,17 +1,26 @@
 """Speed of the full multibody model: real-time factor, steps/s, Newton iterations, profile.
 
-Run: ``python benchmarks/bench_mbs.py [--repeats 3] [--quick]``. Not a test; it prints its
-figures. Manoeuvre (issue 4): the reference car with PAC2002 tyres, 10 s at 15 m/s in
-second gear: 3 s straight, steering ramped to 0.45 rad over 1 s, then a steady turn to
-10 s, throttle held by a PI speed loop (the driver runs every step). The machine is
-shared: each configuration is run ``--repeats`` times and the best and median reported,
+Run: ``python benchmarks/bench_mbs.py [--repeats 3] [--quick] [--against OLD_TREE]``. Not a
+test; it prints its figures. Manoeuvre (issue 4): the reference car with PAC2002 tyres,
+10 s at 15 m/s in second gear: 3 s straight, steering ramped to 0.45 rad over 1 s, then a
+steady turn to 10 s, throttle held by a PI speed loop (the driver runs every step). The
+machine is shared: each configuration is run ``--repeats`` times and the best and median reported,
 with CPU time (less sensitive to other processes) beside wall time.
+
+``--against OLD_TREE`` (a tree of the old code, e.g. ``git archive <commit> | tar -x -C
+OLD_TREE``) first runs the default configuration with the old code and with this tree
+side by side, each in its own subprocess with ``PYTHONPATH`` pointing there, alternating
+old and new ``--repeats`` times, and prints the median real-time factors and their ratio.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import statistics
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -140,11 +149,60 @@ def convergence(vehicle, step):
 COMMON = dict(end_time_s=10.0, initial_speed_m_per_s=SPEED, initial_gear=2)
 
 
+def worker():
+    """One default run with the package on the path; print its figures as JSON."""
+    vehicle = load_vehicle(REPO / "vehicles" / "fsae_reference")
+    result, stats, cpu, wall, _ = run(vehicle, SimulationSettings(**COMMON))
+    steady = result.window(8.0, 10.0)
+    print(json.dumps({
+        "rtf": stats["simulated_s"] / stats["solve_wall_s"],
+        "rtf_cpu": stats["simulated_s"] / cpu, "steps": stats["steps"],
+        "solve_wall_s": stats["solve_wall_s"], "cpu_s": cpu, "wall_s": wall,
+        "newton_per_step": stats["newton_iterations"] / stats["steps"],
+        "step_s": result.metadata["settings"]["step_s"],
+        "ay": float(np.mean(steady["chassis_ay_m_per_s2"])),
+        "roll": float(np.mean(steady["chassis_roll_deg"])),
+    }))  # fmt: skip
+
+
+def side_by_side(old_tree, repeats):
+    """Default configuration, old tree against this one, alternating; medians."""
+    runs = {"old": [], "new": []}
+    for _ in range(repeats):
+        for label, tree in (("old", old_tree), ("new", REPO)):
+            env = {**os.environ, "PYTHONPATH": str(tree)}
+            out = subprocess.run([sys.executable, __file__, "--worker"], env=env, cwd=tree,
+                                 check=True, capture_output=True, text=True).stdout  # fmt: skip
+            runs[label].append(json.loads(out.splitlines()[-1]))
+    print(f"side by side, default settings, median of {repeats} (old code: {old_tree})")
+    median = {k: {f: statistics.median(r[f] for r in v) for f in v[0]} for k, v in runs.items()}
+    for label, row in median.items():
+        print(f"  {label}: h = {row['step_s'] * 1e3:g} ms, {row['steps']:.0f} steps, "
+              f"Newton it/step {row['newton_per_step']:.2f}, RTF {row['rtf']:5.2f} "
+              f"(on CPU {row['rtf_cpu']:5.2f}) "
+              f"(solve wall {row['solve_wall_s']:.2f} s, run CPU {row['cpu_s']:.2f} s); "
+              f"steady turn a_y {row['ay']:.3f} m/s^2, roll {row['roll']:.3f} deg")  # fmt: skip
+    ratio = median["new"]["rtf"] / median["old"]["rtf"]
+    ratio_cpu = median["new"]["rtf_cpu"] / median["old"]["rtf_cpu"]
+    ratios = [n["rtf"] / o["rtf"] for n, o in zip(runs["new"], runs["old"], strict=True)]
+    print(f"  RTF ratio new/old: {ratio:.2f} on solve wall time, {ratio_cpu:.2f} on run CPU "
+          "time (per pair, wall: "
+          f"{', '.join(f'{r:.2f}' for r in ratios)}); a_y change "
+          f"{(median['new']['ay'] / median['old']['ay'] - 1) * 100:+.3f} %, roll change "
+          f"{(median['new']['roll'] / median['old']['roll'] - 1) * 100:+.3f} %\n")  # fmt: skip
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="defaults only, one repeat")
+    parser.add_argument("--against", type=Path, help="tree of the old code to compare with")
+    parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.worker:
+        return worker()
+    if args.against:
+        side_by_side(args.against.resolve(), args.repeats)
     vehicle = load_vehicle(REPO / "vehicles" / "fsae_reference")
     print(f"full model, reference car, {COMMON['end_time_s']:g} s straight then steady turn\n")
     defaults = SimulationSettings(**COMMON)
