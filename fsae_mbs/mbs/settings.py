@@ -72,13 +72,13 @@ class SimulationSettings:
         ends the run with SimulationError, m.
     """
 
-    step_s: float = 0.002
+    step_s: float = 0.01 / 3  # a third of the 10 ms driver and output intervals
     end_time_s: float = 10.0
     output_interval_s: float = 0.01
     driver_interval_s: float | None = None
     integrator: str = "generalized_alpha"
     spectral_radius: float = 0.8
-    newton_relative_tolerance: float = 1e-5
+    newton_relative_tolerance: float = 1e-4
     modified_newton: bool = True
     linear_solver: str = "eigen_sparse"
     road: Road = field(default_factory=FlatRoad)
