@@ -367,12 +367,14 @@ class ModelRuntime:
             k = c = 0.0
         nx2, ny2, nz2 = n[0] * n[0], n[1] * n[1], n[2] * n[2]
         damping = (c * nx2, c * ny2, c * nz2)
-        key = (k, c, n)
-        if self._tyre_spring[i] != key:
-            self._tyre_spring[i] = key
-            item = self.model.corners[i]
-            self.mbs.SetObjectParameter(item.tyre_spring, "stiffness", [k * nx2, k * ny2, k * nz2])
-            self.mbs.SetObjectParameter(item.tyre_spring, "damping", list(damping))
+        last = self._tyre_spring[i]
+        if last is None or last[0] != k or last[2] != n:  # k follows the deflection
+            self.mbs.SetObjectParameter(
+                self.model.corners[i].tyre_spring, "stiffness", [k * nx2, k * ny2, k * nz2]
+            )
+        if last is None or last[1] != c or last[2] != n:  # constant on a flat road
+            self.mbs.SetObjectParameter(self.model.corners[i].tyre_spring, "damping", list(damping))
+        self._tyre_spring[i] = (k, c, n)
         return damping
 
     def _brake_reaction(self, i) -> float:
