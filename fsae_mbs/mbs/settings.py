@@ -4,7 +4,14 @@ Units SI (s, m/s); frame of the road: see :mod:`fsae_mbs.mbs.road`.
 
 The solver defaults were chosen by measurement (``benchmarks/bench_mbs.py`` and the
 step-size convergence test ``tests/integration/mbs/test_convergence.py``): implicit
-generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-5, Eigen sparse LU.
+generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-4, Eigen sparse LU.
+Tolerance 1e-4 takes 13 % fewer Newton iterations than 1e-5 and changes the convergence
+test's manoeuvre by at most a ninth of the step-halving tolerance; 1e-3 fails the
+acceleration tolerance. Larger steps were measured and refused: at 2.5 ms and more the
+wheel-spin mode (explicit tyre Fx on the spin, time constant about 3 ms at 15 m/s) rings
+at speed, and the Ackermann event's 4 km/h circle never settles; carrying Fx's spin
+response implicitly on the spin damper cures the ringing but, without the matching force
+on the upright, slows the traction-limited acceleration run by 0.9 % at 10/3 ms.
 """
 
 from __future__ import annotations
@@ -72,7 +79,7 @@ class SimulationSettings:
         ends the run with SimulationError, m.
     """
 
-    step_s: float = 0.01 / 3  # a third of the 10 ms driver and output intervals
+    step_s: float = 0.002
     end_time_s: float = 10.0
     output_interval_s: float = 0.01
     driver_interval_s: float | None = None

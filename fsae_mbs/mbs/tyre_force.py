@@ -99,23 +99,6 @@ class WheelContact:
         self.u, self.v = self.u_next, self.v_next
         self.contact_xy = self.contact_xy_next
 
-    def _spin_damping(self, vx, dt, fz, sigma_kappa, loaded, re):
-        """d(spin torque)/d(spin) of Fx over the step, taken implicitly by the spin damper.
-
-        Two terms, N m s: the low-speed damping (``tau(vx)``), and the slip deflection's
-        response to the spin over the step: ``u`` at the step end moves by
-        ``R_e (1 - e^{-a dt}) / a`` per unit spin (``a = |vx| / sigma_kappa``), of which
-        half is taken (the spin at mid-step, a second-order correction of the once-per-step
-        force). Without the second term the wheel's spin mode (time constant
-        ``I vx / (Kxk R^2)``, about 3 ms at 15 m/s) is explicit and steps above 2 ms ring.
-        """
-        tyre = self.tyre
-        tau = low_speed_time_constant(vx, tyre.vxlow, DEFAULT_LOW_SPEED_DAMPING_S)
-        sigma = max(sigma_kappa, 1e-3)
-        rate = abs(vx) / sigma
-        lag = dt if rate * dt < 1e-9 else -math.expm1(-rate * dt) / rate
-        return loaded * re * tyre.slip_stiffness(fz) * (tau + 0.5 * lag) / sigma
-
     def evaluate(self, t, dt, centre, velocity, rotation, omega, spin_axis_local, spin_rel):
         """Contact and tyre forces at the state of the step start.
 
@@ -191,7 +174,9 @@ class WheelContact:
             self.u_next, self.v_next = state.u, state.v
             kappa, alpha = state.kappa, state.alpha
             fx, fy, mz, mx, my = tyre.forces(fz, kappa, alpha, gamma, vx)
-            spin_damping = self._spin_damping(vx, dt, fz, sigma_kappa, loaded, re)
+            # d(spin torque)/d(spin) of the low-speed damping term (taken implicitly)
+            tau = low_speed_time_constant(vx, tyre.vxlow, DEFAULT_LOW_SPEED_DAMPING_S)
+            spin_damping = loaded * re * tyre.slip_stiffness(fz) * tau / max(sigma_kappa, 1e-3)
         else:  # airborne: the patch relaxes to zero deflection
             self.u_next = self.v_next = 0.0
             kappa = alpha = 0.0

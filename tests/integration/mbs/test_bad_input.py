@@ -78,5 +78,5 @@ def test_driver_nan_input(reference_vehicle):
     settings = SimulationSettings(end_time_s=1.0, initial_speed_m_per_s=10.0)
     with pytest.raises(SimulationError, match="throttle is nan") as error:
         Simulation(reference_vehicle, driver, settings).run()
-    assert error.value.time_s == pytest.approx(0.3, abs=1.5 * settings.step_s)  # next step
+    assert error.value.time_s == pytest.approx(0.3, abs=0.003)
     _check_partial(error, before_s=0.4)

@@ -29,11 +29,9 @@ def test_standing_start_in_first_gear(reference_vehicle):
     result = Simulation(reference_vehicle, driver, settings).run()
     t = result["time_s"]
     parked = t < 0.75
-    # at rest with the clutch down the car does not creep and the engine revs up; the
-    # released static equilibrium kicks Fx for the first ~20 ms, in proportion to the
-    # step (first step 62 N at h = 2 ms, 102 N at 10/3 ms)
+    # at rest with the clutch down the car does not creep and the engine revs up
     assert np.max(np.abs(result["chassis_vx_m_per_s"][parked])) < 0.01
-    assert np.max(np.abs(result["fx_rl_n"][parked & (t > 0.02)])) < 50.0
+    assert np.max(np.abs(result["fx_rl_n"][parked])) < 50.0
     assert result.at(0.75, "engine_speed_rpm") > 4000.0
     # clutch locked in first: crank speed = 14.0 x carrier (mean rear wheel) speed
     locked = (t > 1.8) & (t < 2.4)

@@ -1,0 +1,30 @@
+"""The runtime writes Exudyn parameters only when they change: none may go stale.
+
+Reference: the tyre spring the model integrates must carry the stiffness and damping of
+the tyre law at the last evaluated deflection (runtime.py, ``_tyre_linearisation``).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from fsae_mbs.drivers.open_loop import OpenLoopDriver
+from fsae_mbs.mbs import Simulation, SimulationSettings
+
+SPEED = 15.0
+
+
+def test_tyre_springs_carry_the_law_at_the_last_deflection(reference_vehicle):
+    driver = OpenLoopDriver(throttle=0.3, steering_wheel_rad=([0.0, 0.3], [0.0, 0.2]), gear=2)
+    settings = SimulationSettings(end_time_s=0.3, initial_speed_m_per_s=SPEED, initial_gear=2)
+    simulation = Simulation(reference_vehicle, driver, settings)
+    simulation.run()
+    runtime, mbs = simulation.runtime, simulation.model.mbs
+    for i, item in enumerate(simulation.model.corners):
+        record, _, n = runtime.results[i]
+        wheel = runtime.wheels[i].tyre
+        k, c = wheel.vertical_stiffness(record[9]), wheel.vertical_damping
+        stiffness = mbs.GetObjectParameter(item.tyre_spring, "stiffness")
+        damping = mbs.GetObjectParameter(item.tyre_spring, "damping")
+        assert list(stiffness) == pytest.approx([k * n[j] ** 2 for j in range(3)], rel=1e-12)
+        assert list(damping) == pytest.approx([c * n[j] ** 2 for j in range(3)], rel=1e-12)
