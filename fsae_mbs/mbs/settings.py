@@ -7,11 +7,12 @@ step-size convergence test ``tests/integration/mbs/test_convergence.py``): impli
 generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-4, Eigen sparse LU.
 Tolerance 1e-4 takes 13 % fewer Newton iterations than 1e-5 and changes the convergence
 test's manoeuvre by at most a ninth of the step-halving tolerance; 1e-3 fails the
-acceleration tolerance. Larger steps were measured and refused: at 2.5 ms and more the
-wheel-spin mode (explicit tyre Fx on the spin, time constant about 3 ms at 15 m/s) rings
-at speed, and the Ackermann event's 4 km/h circle never settles; carrying Fx's spin
-response implicitly on the spin damper cures the ringing but, without the matching force
-on the upright, slows the traction-limited acceleration run by 0.9 % at 10/3 ms.
+acceleration tolerance. Larger steps were measured and refused: at 3 ms the wheel-spin
+mode (explicit tyre Fx on the spin, time constant about 3 ms at 15 m/s) rings at speed;
+at 2.5 ms the test's histories reach its tolerance against 1 ms, and the Ackermann
+event's 4 km/h circle no longer settles within its 40 s. Carrying Fx's spin response
+implicitly on the spin damper cures the ringing up to 4 ms but, without the matching
+force on the upright, slows the traction-limited acceleration run by 0.9 % at 10/3 ms.
 """
 
 from __future__ import annotations
