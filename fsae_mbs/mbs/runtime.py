@@ -102,43 +102,6 @@ def channel_names() -> list[str]:
 CHANNELS = tuple(channel_names())
 
 
-def _body_motion(q, v, i, rx, ry, rz):
-    """``(position, velocity, rotation row-major, angular velocity)`` of the Euler-parameter
-    node at ODE2 offset ``i`` with reference position ``(rx, ry, rz)``, ground frame."""
-    p0, p1, p2, p3 = 1.0 + q[i + 3], q[i + 4], q[i + 5], q[i + 6]
-    d0, d1, d2, d3 = v[i + 3], v[i + 4], v[i + 5], v[i + 6]
-    rot = (
-        p0 * p0 + p1 * p1 - p2 * p2 - p3 * p3,
-        2.0 * (p1 * p2 - p0 * p3),
-        2.0 * (p1 * p3 + p0 * p2),
-        2.0 * (p1 * p2 + p0 * p3),
-        p0 * p0 - p1 * p1 + p2 * p2 - p3 * p3,
-        2.0 * (p2 * p3 - p0 * p1),
-        2.0 * (p1 * p3 - p0 * p2),
-        2.0 * (p2 * p3 + p0 * p1),
-        p0 * p0 - p1 * p1 - p2 * p2 + p3 * p3,
-    )
-    omega = (
-        2.0 * (-p1 * d0 + p0 * d1 - p3 * d2 + p2 * d3),
-        2.0 * (-p2 * d0 + p3 * d1 + p0 * d2 - p1 * d3),
-        2.0 * (-p3 * d0 - p2 * d1 + p1 * d2 + p0 * d3),
-    )
-    return [rx + q[i], ry + q[i + 1], rz + q[i + 2]], v[i : i + 3], rot, omega
-
-
-def _point_motion(body, local):
-    """Position and velocity (ground frame) of the body-fixed point ``local`` (body axes)."""
-    pos, vel, r, (wx, wy, wz) = body
-    lx, ly, lz = local
-    ox = r[0] * lx + r[1] * ly + r[2] * lz
-    oy = r[3] * lx + r[4] * ly + r[5] * lz
-    oz = r[6] * lx + r[7] * ly + r[8] * lz
-    return (
-        (pos[0] + ox, pos[1] + oy, pos[2] + oz),
-        (vel[0] + wy * oz - wz * oy, vel[1] + wz * ox - wx * oz, vel[2] + wx * oy - wy * ox),
-    )
-
-
 def four_slope_force(damper, v: float) -> float:
     """Scalar four-slope damper force (methods.md 4), N, rebound (extension) positive."""
     v0r, v0b = damper.knee_rebound_m_per_s, -damper.knee_bump_m_per_s
@@ -254,23 +217,13 @@ class ModelRuntime:
 
     # -- state ---------------------------------------------------------------------
     def _index_bodies(self) -> None:
-        """ODE2 offsets and reference positions of chassis, uprights and rockers, driveline
-        offset, and the coil-overs' end points in their bodies (chassis, rocker)."""
+        """ODE2 offsets and reference positions of chassis and uprights, driveline offset."""
         mbs = self.mbs
-        corners = self.model.corners
-        nodes = [self.model.chassis_node] + [item.upright_node for item in corners]
-
-        def body(node):
+        nodes = [self.model.chassis_node] + [item.upright_node for item in self.model.corners]
+        self._bodies = []
+        for node in nodes:
             reference = mbs.GetNodeParameter(node, "referenceCoordinates")
-            return (mbs.GetNodeODE2Index(node), *map(float, reference[:3]))
-
-        self._bodies = [body(node) for node in nodes]
-        self._rockers = [body(item.rocker_node) for item in corners]
-
-        def local(marker):
-            return tuple(map(float, mbs.GetMarkerParameter(marker, "localPosition")))
-
-        self._coil_points = [[local(m) for m in item.damper_markers] for item in corners]
+            self._bodies.append((mbs.GetNodeODE2Index(node), *map(float, reference[:3])))
         self._drive_index = mbs.GetNodeODE2Index(self.model.drive_node)
 
     def read_state(self):
@@ -278,31 +231,34 @@ class ModelRuntime:
         uprights (ground frame), and the six driveline speeds, from two bulk reads.
 
         Euler parameters ``p``: rotation matrix as Exudyn's, angular velocity
-        ``omega = 2 G(p) p_dot`` (checked against ``GetNodeOutput`` in the tests). The
-        coordinate lists are kept for :meth:`coilover_motion` of the same state.
+        ``omega = 2 G(p) p_dot`` (checked against ``GetNodeOutput`` in the tests).
         """
         data = self.mbs.systemData
         q = data.GetODE2Coordinates().tolist()
         v = data.GetODE2Coordinates_t().tolist()
-        self._coordinates = q, v
-        state = [_body_motion(q, v, *body) for body in self._bodies]
+        state = []
+        for i, rx, ry, rz in self._bodies:
+            p0, p1, p2, p3 = 1.0 + q[i + 3], q[i + 4], q[i + 5], q[i + 6]
+            d0, d1, d2, d3 = v[i + 3], v[i + 4], v[i + 5], v[i + 6]
+            rot = (
+                p0 * p0 + p1 * p1 - p2 * p2 - p3 * p3,
+                2.0 * (p1 * p2 - p0 * p3),
+                2.0 * (p1 * p3 + p0 * p2),
+                2.0 * (p1 * p2 + p0 * p3),
+                p0 * p0 - p1 * p1 + p2 * p2 - p3 * p3,
+                2.0 * (p2 * p3 - p0 * p1),
+                2.0 * (p1 * p3 - p0 * p2),
+                2.0 * (p2 * p3 + p0 * p1),
+                p0 * p0 - p1 * p1 - p2 * p2 + p3 * p3,
+            )
+            omega = (
+                2.0 * (-p1 * d0 + p0 * d1 - p3 * d2 + p2 * d3),
+                2.0 * (-p2 * d0 + p3 * d1 + p0 * d2 - p1 * d3),
+                2.0 * (-p3 * d0 - p2 * d1 + p1 * d2 + p0 * d3),
+            )
+            state.append(([rx + q[i], ry + q[i + 1], rz + q[i + 2]], v[i : i + 3], rot, omega))
         d = self._drive_index
         return state, v[d : d + 6]
-
-    def coilover_motion(self):
-        """Length (m) and extension rate (m/s) of the four coil-overs at the last read state,
-        from the chassis and rocker motion (as Exudyn's spring-damper output computes it)."""
-        q, v = self._coordinates
-        chassis = self.state[0]
-        motion = []
-        for rocker, (on_chassis, on_rocker) in zip(self._rockers, self._coil_points, strict=True):
-            p0, v0 = _point_motion(chassis, on_chassis)
-            p1, v1 = _point_motion(_body_motion(q, v, *rocker), on_rocker)
-            dx, dy, dz = p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]
-            length = math.sqrt(dx * dx + dy * dy + dz * dz)
-            rate = (dx * (v1[0] - v0[0]) + dy * (v1[1] - v0[1]) + dz * (v1[2] - v0[2])) / length
-            motion.append((length, rate))
-        return motion
 
     # -- the step ------------------------------------------------------------------
     def apply(self, t: float, dt: float) -> None:
@@ -459,9 +415,13 @@ class ModelRuntime:
     def _set_coilovers(self) -> None:
         """Coil-over element on the four-slope damper segment and end stop it is on."""
         mbs = self.mbs
-        self._coil = self.coilover_motion()
         for i, item in enumerate(self.model.corners):
-            length, speed = self._coil[i]
+            disp = mbs.GetObjectOutput(item.coilover, OV.Displacement).tolist()
+            vel = mbs.GetObjectOutput(item.coilover, OV.Velocity).tolist()
+            # the length as Exudyn's Distance output computes it, one call fewer per corner
+            length = math.sqrt(disp[0] * disp[0] + disp[1] * disp[1] + disp[2] * disp[2])
+            speed = (disp[0] * vel[0] + disp[1] * vel[1] + disp[2] * vel[2]) / length
+            self._coil[i] = (length, speed)
             travel = length - self._design_lengths[i]  # extension positive
             stops = self._stops[i]
             k_s = self._spring_rates[i]

@@ -55,29 +55,3 @@ def test_euler_parameter_state_matches_exudyn_outputs(reference_vehicle):
         np.testing.assert_allclose(omega, mbs.GetNodeOutput(node, ov.AngularVelocity), atol=1e-13)
     drive = mbs.GetNodeODE2Index(model.drive_node)
     assert spins == pytest.approx(v[drive : drive + 6].tolist())
-
-
-def test_coilover_motion_matches_exudyn_outputs(reference_vehicle):
-    """Length and rate from the chassis and rocker states = the spring-damper's outputs."""
-    model = build_model(reference_vehicle)
-    mbs = model.mbs
-    runtime = ModelRuntime(model)
-    rng = np.random.default_rng(2)
-    q = mbs.systemData.GetODE2Coordinates()
-    v = rng.normal(size=q.size)
-    for node in [model.chassis_node] + [c.rocker_node for c in model.corners]:
-        i = mbs.GetNodeODE2Index(node)
-        p = np.array([1.0, 0.0, 0.0, 0.0]) + rng.normal(scale=0.05, size=4)
-        p /= np.linalg.norm(p)
-        q[i : i + 3] = rng.normal(scale=0.01, size=3)
-        q[i + 3 : i + 7] = p - np.array([1.0, 0.0, 0.0, 0.0])
-        v[i + 3 : i + 7] -= p * (p @ v[i + 3 : i + 7])
-    mbs.systemData.SetODE2Coordinates(q)
-    mbs.systemData.SetODE2Coordinates_t(v)
-    runtime.state, _ = runtime.read_state()
-    ov = exu.OutputVariableType
-    for (length, rate), item in zip(runtime.coilover_motion(), model.corners, strict=True):
-        disp = mbs.GetObjectOutput(item.coilover, ov.Displacement)
-        vel = mbs.GetObjectOutput(item.coilover, ov.Velocity)
-        assert length == pytest.approx(np.linalg.norm(disp), rel=1e-13)
-        assert rate == pytest.approx(disp @ vel / np.linalg.norm(disp), rel=1e-12, abs=1e-14)
