@@ -207,12 +207,12 @@ def main(argv=None):
     print(f"full model, reference car, {COMMON['end_time_s']:g} s straight then steady turn\n")
     defaults = SimulationSettings(**COMMON)
     repeats = 1 if args.quick else args.repeats
-    result = measure(vehicle, "default (2 ms, rel 1e-5, EigenSparse)", defaults, repeats)
+    result = measure(vehicle, "default (2 ms, rel 1e-4, EigenSparse)", defaults, repeats)
     if not args.quick:
         variants = {
             "h = 1 ms": dict(step_s=0.001),
             "relative Newton tolerance 1e-6": dict(newton_relative_tolerance=1e-6),
-            "relative Newton tolerance 1e-4": dict(newton_relative_tolerance=1e-4),
+            "relative Newton tolerance 1e-5": dict(newton_relative_tolerance=1e-5),
             "EigenDense": dict(linear_solver="eigen_dense"),
             "full Newton (no Jacobian reuse)": dict(modified_newton=False),
             "driver every 5 ms": dict(driver_interval_s=0.005),
