@@ -4,7 +4,15 @@ Units SI (s, m/s); frame of the road: see :mod:`fsae_mbs.mbs.road`.
 
 The solver defaults were chosen by measurement (``benchmarks/bench_mbs.py`` and the
 step-size convergence test ``tests/integration/mbs/test_convergence.py``): implicit
-generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-5, Eigen sparse LU.
+generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-4, Eigen sparse LU.
+Tolerance 1e-4 takes 13 % fewer Newton iterations than 1e-5 and changes the convergence
+test's manoeuvre by at most a ninth of the step-halving tolerance; 1e-3 fails the
+acceleration tolerance. Larger steps were measured and refused: at 3 ms the wheel-spin
+mode (explicit tyre Fx on the spin, time constant about 3 ms at 15 m/s) rings at speed;
+at 2.5 ms the test's histories reach its tolerance against 1 ms, and the Ackermann
+event's 4 km/h circle no longer settles within its 40 s. Carrying Fx's spin response
+implicitly on the spin damper cures the ringing up to 4 ms but, without the matching
+force on the upright, slows the traction-limited acceleration run by 0.9 % at 10/3 ms.
 """
 
 from __future__ import annotations
@@ -79,7 +87,7 @@ class SimulationSettings:
     driver_interval_s: float | None = None
     integrator: str = "generalized_alpha"
     spectral_radius: float = 0.8
-    newton_relative_tolerance: float = 1e-5
+    newton_relative_tolerance: float = 1e-4
     modified_newton: bool = True
     linear_solver: str = "eigen_sparse"
     road: Road = field(default_factory=FlatRoad)
