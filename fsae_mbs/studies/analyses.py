@@ -1,0 +1,211 @@
+"""The one adapter between the study engine and the analyses it runs.
+
+A study runs one analysis per case: an FSAE event (full or quick), the quasi-static lap
+on a track, the minimum-lap-time optimal control on a track, or a Python function named
+``"module:function"`` (a user's own analysis). :func:`run_analysis` is the only place
+that calls into them, and every call returns an :class:`~fsae_mbs.result.Outcome`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fsae_mbs.errors import InputError
+from fsae_mbs.result import Outcome, Result, Status
+
+KINDS = ("event", "lap", "ocp", "function")
+#: Keys of each kind's [analysis] table besides ``kind``.
+KIND_KEYS = {
+    "event": {"event", "quick"},
+    "lap": {"track", "step_m"},
+    "ocp": {"track", "step_m", "scheme", "max_iterations"},
+    "function": {"function", "options"},
+}
+
+
+@dataclass(frozen=True)
+class AnalysisSpec:
+    """What one case runs; plain data, picklable, the same in every worker.
+
+    Attributes
+    ----------
+    kind : str
+        ``"event"``, ``"lap"``, ``"ocp"`` or ``"function"``.
+    event : str
+        The registered event name (``kind = "event"``): ``"skidpad"``, ``"brake"``, ...
+    quick : bool
+        Run the event's quick variant.
+    track : Path, optional
+        The track CSV (lap and OCP).
+    step_m : float
+        Track resolution, m.
+    scheme : str
+        OCP transcription (``"trapezoidal"`` or ``"radau"``).
+    max_iterations : int
+        OCP solver iteration limit.
+    function : str
+        ``"module:function"`` taking ``(vehicle, **options)`` and returning an Outcome.
+    options : dict
+        Keyword options of the function.
+    """
+
+    kind: str
+    event: str = ""
+    quick: bool = False
+    track: Path | None = None
+    step_m: float = 0.5
+    scheme: str = "trapezoidal"
+    max_iterations: int = 1000
+    function: str = ""
+    options: dict = field(default_factory=dict)
+
+    @property
+    def label(self) -> str:
+        """A short name: ``"skidpad (quick)"``, ``"lap fsae_autocross"``."""
+        if self.kind == "event":
+            return self.event + (" (quick)" if self.quick else "")
+        if self.kind in ("lap", "ocp"):
+            return f"{self.kind} {self.track.stem}"
+        return self.function
+
+    def identity(self) -> dict:
+        """What the case id hashes: the fields, with the track file's content hash."""
+        data = {
+            "kind": self.kind, "event": self.event, "quick": self.quick,
+            "step_m": self.step_m, "scheme": self.scheme,
+            "max_iterations": self.max_iterations, "function": self.function,
+            "options": self.options,
+        }  # fmt: skip
+        if self.track is not None:
+            data["track"] = hashlib.sha256(Path(self.track).read_bytes()).hexdigest()
+        return data
+
+    def to_dict(self) -> dict:
+        """JSON-ready form (the store's ``study.json``)."""
+        return {**self.identity(), "track": None if self.track is None else str(self.track)}
+
+
+def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec:
+    """Check the study file's ``[analysis]`` table and build the spec.
+
+    Raises
+    ------
+    InputError
+        For an unknown kind, an unknown event, an unknown key or a missing track.
+    """
+    kind = table.get("kind")
+    if kind not in KINDS:
+        raise InputError(f"kind is one of {', '.join(KINDS)}", file=source, key="analysis.kind")
+    unknown = sorted(set(table) - KIND_KEYS[kind] - {"kind"})
+    if unknown:
+        known = ", ".join(sorted(KIND_KEYS[kind] | {"kind"}))
+        raise InputError(f"unknown key for kind = \"{kind}\" (known: {known})", file=source,
+                         key=f"analysis.{unknown[0]}")  # fmt: skip
+    if kind == "event":
+        events = event_names()
+        if table.get("event") not in events:
+            raise InputError(f"unknown event (known: {', '.join(events)})", file=source,
+                             key="analysis.event")  # fmt: skip
+        return AnalysisSpec("event", event=table["event"], quick=bool(table.get("quick", False)))
+    if kind == "function":
+        name = table.get("function", "")
+        if not isinstance(name, str) or ":" not in name:
+            raise InputError("give 'module:function'", file=source, key="analysis.function")
+        return AnalysisSpec("function", function=name, options=dict(table.get("options", {})))
+    track = table.get("track")
+    if not isinstance(track, str):
+        raise InputError("missing track file", file=source, key="analysis.track")
+    path = (folder / track).resolve()
+    if not path.is_file():
+        raise InputError(f"{path} not found", file=source, key="analysis.track")
+    step = table.get("step_m", 0.5 if kind == "lap" else 1.0)
+    if isinstance(step, bool) or not isinstance(step, int | float) or not step > 0:
+        raise InputError("a positive number of metres is required", file=source,
+                         key="analysis.step_m")  # fmt: skip
+    return AnalysisSpec(
+        kind,
+        track=path,
+        step_m=float(step),
+        scheme=str(table.get("scheme", "trapezoidal")),
+        max_iterations=int(table.get("max_iterations", 1000)),
+    )
+
+
+def event_names() -> tuple[str, ...]:
+    """The registered events."""
+    from fsae_mbs.events.runners import RUNNERS  # SWITCH: fsae_mbs.events.registry
+
+    return tuple(RUNNERS)
+
+
+def run_analysis(spec: AnalysisSpec, vehicle) -> Outcome:
+    """Run the case's analysis on ``vehicle`` (its set-up in force); always an Outcome.
+
+    Exceptions from the analysis propagate: the study's worker stores them as errors.
+    """
+    if spec.kind == "event":
+        return _event(spec, vehicle)
+    if spec.kind == "lap":
+        return _lap(spec, vehicle)
+    if spec.kind == "ocp":
+        return _ocp(spec, vehicle)
+    return _function(spec, vehicle)
+
+
+def _event(spec: AnalysisSpec, vehicle) -> Outcome:
+    # SWITCH after the merge: `return fsae_mbs.run_event(spec.event, vehicle, quick=spec.quick)`
+    from fsae_mbs.events.runners import run_event
+
+    report = run_event(spec.event, vehicle, quick=spec.quick)
+    summary = dict(report.summary)
+    status = Status.PASSED if summary.get("passed") else Status.FAILED
+    return Outcome.for_vehicle(
+        spec.event, vehicle, status, str(summary.get("reason", "")), summary=summary
+    )
+
+
+def _lap(spec: AnalysisSpec, vehicle) -> Outcome:
+    # SWITCH after the merge: `return fsae_mbs.lapsim.run_lap(vehicle, track)`
+    from fsae_mbs.reduced import load_track, simulate_lap
+
+    result = simulate_lap(vehicle, load_track(spec.track, step_m=spec.step_m))
+    channels = {
+        "s_m": result.s_m,
+        "time_s": result.time_s,
+        "speed_m_per_s": result.speed_m_per_s,
+        **{name: values for name, values in result.channels.items()},
+    }
+    return Outcome.for_vehicle(
+        "lap", vehicle, Status.PASSED, "lap completed", summary=result.summary(),
+        channels={"lap": Result(channels)},
+    )  # fmt: skip
+
+
+def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
+    # SWITCH after the merge: `return fsae_mbs.ocp.run_ocp(vehicle, track, settings=...)`
+    from fsae_mbs.errors import require_extra
+
+    require_extra("casadi", "ocp")
+    from fsae_mbs.reduced import load_track
+    from fsae_mbs.reduced.ocp import OcpSettings, solve_min_lap_time
+
+    settings = OcpSettings(
+        step_m=spec.step_m, scheme=spec.scheme, max_iterations=spec.max_iterations
+    )
+    track = load_track(spec.track, step_m=spec.step_m)
+    result = solve_min_lap_time(vehicle, track, settings=settings, raise_on_failure=False)
+    summary = result.summary()
+    status = Status.PASSED if result.success else Status.FAILED
+    return Outcome.for_vehicle("ocp", vehicle, status, str(summary["message"]), summary=summary)
+
+
+def _function(spec: AnalysisSpec, vehicle) -> Outcome:
+    module_name, _, name = spec.function.partition(":")
+    function = getattr(importlib.import_module(module_name), name)
+    outcome = function(vehicle, **spec.options)
+    if not isinstance(outcome, Outcome):
+        raise TypeError(f"{spec.function} returned {type(outcome).__name__}, not an Outcome")
+    return outcome

@@ -1,0 +1,244 @@
+"""Where cases run: a local pool of worker processes, or a Dask distributed cluster.
+
+Both take :class:`~fsae_mbs.studies.cases.CaseTask` items and yield
+:class:`~fsae_mbs.studies.cases.CaseRecord` items as cases finish (in finishing order),
+so the runner stores each at once. Both enforce the per-case time limit and turn a
+worker that dies into a rerun or, after ``retries`` reruns, an error record.
+
+The local pool runs each case in its own process, forked from a server process that has
+imported the package once (``multiprocessing`` "forkserver"): a case that hangs is
+killed at its time limit without taking the pool down, memory never accumulates across
+cases, and starting a case costs a fork, not an interpreter start.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+import time
+from collections import deque
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from multiprocessing.connection import wait
+
+from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
+
+#: Modules the fork server imports once, so that each case starts warm.
+PRELOAD = (
+    "fsae_mbs.studies.cases", "fsae_mbs.studies.analyses", "fsae_mbs.io.vehicle_toml",
+    "fsae_mbs.tyre", "fsae_mbs.events.runners", "fsae_mbs.mbs.simulation",
+    "fsae_mbs.reduced.lapsim", "fsae_mbs.reduced.envelope", "fsae_mbs.reduced.track",
+)  # fmt: skip
+_POLL_S = 0.5
+
+
+def _context():
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(list(PRELOAD))
+    return context
+
+
+def _child(connection, task: CaseTask) -> None:
+    """Entry of a case's process: Ctrl-C is the parent's to handle."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    connection.send(evaluate(task))
+    connection.close()
+
+
+@dataclass
+class _Running:
+    process: object
+    connection: object
+    task: CaseTask
+    started: float
+    attempt: int
+
+
+class LocalPool:
+    """Up to ``workers`` cases at a time, each in a fresh process on this machine.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Cases run at once; default the number of cores.
+    time_limit_s : float, optional
+        Wall time after which a case is killed and stored as an error, s.
+    retries : int
+        Reruns of a case whose process died (killed, crashed) before it is stored as an error.
+    """
+
+    def __init__(self, workers: int | None = None, time_limit_s=None, retries: int = 1):
+        self.workers = max(1, int(workers or os.cpu_count() or 1))
+        self.time_limit_s = time_limit_s
+        self.retries = retries
+
+    @property
+    def label(self) -> str:
+        return f"{self.workers} local worker process{'es' if self.workers > 1 else ''}"
+
+    def map(self, tasks: Iterable[CaseTask]) -> Iterator[CaseRecord]:
+        """Run the tasks; yields each case's record when it finishes."""
+        context = _context()
+        pending = deque((task, 1) for task in tasks)
+        running: list[_Running] = []
+        try:
+            while pending or running:
+                while pending and len(running) < self.workers:
+                    task, attempt = pending.popleft()
+                    running.append(self._start(context, task, attempt))
+                wait([r.connection for r in running] + [r.process.sentinel for r in running],
+                     timeout=_POLL_S)  # fmt: skip
+                for item in list(running):
+                    record = self._check(item, pending)
+                    if record is not _STILL_RUNNING:
+                        running.remove(item)
+                        if record is not None:
+                            yield record
+        finally:
+            for item in running:  # interrupted (Ctrl-C) or abandoned: no orphans
+                item.process.kill()
+                item.process.join()
+
+    def _start(self, context, task: CaseTask, attempt: int) -> _Running:
+        receiver, sender = context.Pipe(duplex=False)
+        process = context.Process(target=_child, args=(sender, task), daemon=True)
+        process.start()
+        sender.close()
+        return _Running(process, receiver, task, time.perf_counter(), attempt)
+
+    def _check(self, item: _Running, pending: deque):
+        """The item's record when done, None when it was requeued, else _STILL_RUNNING."""
+        elapsed = time.perf_counter() - item.started
+        if item.connection.poll():
+            try:
+                record = item.connection.recv()
+            except EOFError:
+                record = None
+            if record is not None:
+                item.process.join()
+                record.attempts = item.attempt
+                return record
+        if not item.process.is_alive():
+            item.process.join()
+            code = item.process.exitcode
+            if item.attempt <= self.retries:
+                pending.appendleft((item.task, item.attempt + 1))
+                return None
+            return CaseRecord.failed(item.task, f"worker process died (exit code {code}) "
+                                     f"after {item.attempt} attempts", elapsed, item.attempt)  # fmt: skip
+        if self.time_limit_s is not None and elapsed > self.time_limit_s:
+            item.process.kill()
+            item.process.join()
+            return CaseRecord.failed(
+                item.task, f"time limit: killed after {elapsed:.1f} s (limit "
+                f"{self.time_limit_s:g} s)", elapsed, item.attempt)  # fmt: skip
+        return _STILL_RUNNING
+
+
+_STILL_RUNNING = object()
+
+
+class DaskExecutor:
+    """The cases on a Dask distributed cluster, through its client.
+
+    Parameters
+    ----------
+    scheduler : str, optional
+        Address of a running scheduler (``"tcp://host:8786"``); None starts a
+        ``LocalCluster`` of ``workers`` single-threaded worker processes.
+    workers : int, optional
+        Worker processes of the local cluster; default the number of cores.
+    time_limit_s : float, optional
+        A case running longer is cancelled, its worker restarted, and the case stored as
+        an error, s.
+    retries : int
+        Dask reruns a case whose worker died; after ``retries + 1`` deaths it is an error.
+
+    Each worker needs fsae_mbs installed and the vehicle, track and output folders at the
+    same paths (a shared file system) on a remote cluster.
+    """
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None,
+                 time_limit_s=None, retries: int = 1):  # fmt: skip
+        from fsae_mbs.errors import require_extra
+
+        require_extra("distributed", "cluster")
+        self.scheduler = scheduler
+        self.workers = max(1, int(workers or os.cpu_count() or 1))
+        self.time_limit_s = time_limit_s
+        self.retries = retries
+
+    @property
+    def label(self) -> str:
+        if self.scheduler:
+            return f"Dask cluster at {self.scheduler}"
+        return f"Dask LocalCluster of {self.workers} worker processes"
+
+    def map(self, tasks: Iterable[CaseTask]) -> Iterator[CaseRecord]:
+        """Run the tasks on the cluster; yields each case's record when it finishes."""
+        import dask
+        from distributed import Client, LocalCluster
+
+        with dask.config.set({"distributed.scheduler.allowed-failures": self.retries}):
+            cluster = None
+            if self.scheduler is None:
+                cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
+                                       processes=True, dashboard_address=None)  # fmt: skip
+            client = Client(self.scheduler or cluster)
+            try:
+                yield from self._run(client, deque(tasks))
+            finally:
+                client.close()
+                if cluster is not None:
+                    cluster.close()
+
+    def _run(self, client, pending: deque) -> Iterator[CaseRecord]:
+        from distributed import wait as dask_wait
+
+        running: dict = {}  # future -> (task, submitted)
+        try:
+            while pending or running:
+                slots = max(1, sum(client.nthreads().values()))
+                while pending and len(running) < slots:
+                    task = pending.popleft()
+                    future = client.submit(evaluate, task, key=f"case-{task.case_id}",
+                                           pure=False)  # fmt: skip
+                    running[future] = (task, time.perf_counter())
+                try:
+                    dask_wait(list(running), timeout=_POLL_S, return_when="FIRST_COMPLETED")
+                except TimeoutError:
+                    pass
+                for future in [f for f in running if f.done()]:
+                    task, submitted = running.pop(future)
+                    yield self._record(future, task, submitted)
+                yield from self._enforce_limit(client, running)
+        finally:
+            client.cancel(list(running))
+
+    def _record(self, future, task: CaseTask, submitted: float) -> CaseRecord:
+        try:
+            return future.result()
+        except Exception as error:  # noqa: BLE001 - a lost worker is data, the study goes on
+            elapsed = time.perf_counter() - submitted
+            return CaseRecord.failed(task, f"{type(error).__name__}: {error}", elapsed,
+                                     self.retries + 1)  # fmt: skip
+
+    def _enforce_limit(self, client, running: dict) -> Iterator[CaseRecord]:
+        if self.time_limit_s is None:
+            return
+        now = time.perf_counter()
+        late = [f for f, (_, submitted) in running.items() if now - submitted > self.time_limit_s]
+        if not late:
+            return
+        processing = client.processing()
+        keys = {f.key for f in late}
+        stuck = [worker for worker, held in processing.items() if keys & set(held)]
+        client.cancel(late)
+        if stuck:
+            client.restart_workers(stuck)
+        for future in late:
+            task, submitted = running.pop(future)
+            elapsed = now - submitted
+            yield CaseRecord.failed(task, f"time limit: cancelled after {elapsed:.1f} s (limit "
+                                    f"{self.time_limit_s:g} s), worker restarted", elapsed)  # fmt: skip
