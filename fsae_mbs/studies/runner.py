@@ -49,7 +49,7 @@ def study_tasks(study: Study, channels_dir: Path | None = None) -> list[CaseTask
 
 
 def run_study(study: Study, out, executor, resume: bool = False, progress: bool = True,
-              keep_records: bool = False) -> RunSummary:  # fmt: skip
+              keep_records: bool = False, limit: int | None = None) -> RunSummary:  # fmt: skip
     """Run ``study`` into the folder ``out`` on ``executor`` (LocalPool or DaskExecutor).
 
     Parameters
@@ -64,6 +64,8 @@ def run_study(study: Study, out, executor, resume: bool = False, progress: bool 
         Show done, failed, rate and time left on the terminal (tqdm).
     keep_records : bool
         Keep the records in the returned summary.
+    limit : int, optional
+        Run only the first ``limit`` cases of the design (a trial run).
 
     Raises
     ------
@@ -75,6 +77,7 @@ def run_study(study: Study, out, executor, resume: bool = False, progress: bool 
     out = Path(out)
     store = StudyStore(out, study, resume=resume)
     tasks = study_tasks(study, out / "channels" if study.save_channels else None)
+    tasks = tasks if limit is None else tasks[: max(0, limit)]
     stored = store.stored_ids() if resume else set()
     todo = [task for task in tasks if task.case_id not in stored]
     summary = RunSummary(cases=len(tasks), skipped=len(tasks) - len(todo))

@@ -1,0 +1,236 @@
+"""The plots and the HTML summary of a set-up study.
+
+Main effects (each objective against each factor), an interaction heat map of the first
+two factors, the Pareto front of the first two objectives, and one self-contained HTML
+page (plots embedded) beside the store. Only feasible cases enter the plots' means.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+from pathlib import Path
+
+import numpy as np
+
+from fsae_mbs.report.figures import pyplot, save
+from fsae_mbs.studies.answers import best_cases
+from fsae_mbs.studies.pareto import pareto_mask
+from fsae_mbs.studies.study_file import Study
+
+#: Above this many distinct values a factor is binned for means and heat maps.
+MAX_LEVELS = 12
+BINS = 5
+
+
+def _effect_rows(study: Study, table, factor):
+    """Feasible rows that show ``factor``'s effect (one-at-a-time: the others at base)."""
+    rows = table[table["feasible"].astype(bool)]
+    if study.design.kind == "one_at_a_time":
+        for other in study.factors:
+            if other.name != factor.name:
+                rows = rows[rows[other.name] == study.base_value(other)]
+    return rows
+
+
+def _levels(values) -> tuple[np.ndarray, np.ndarray]:
+    """Group keys of ``values``: the values themselves, or bin centres when many."""
+    values = np.asarray(values)
+    unique = np.unique(values)
+    if values.dtype.kind not in "fi" or unique.size <= MAX_LEVELS:
+        return values, unique
+    edges = np.linspace(values.min(), values.max(), BINS + 1)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    index = np.clip(np.digitize(values, edges[1:-1]), 0, BINS - 1)
+    return centres[index], centres
+
+
+def main_effects_plot(study: Study, table, objective, path: Path) -> Path:
+    """One panel per factor: every feasible case and the mean per level of ``objective``."""
+    plt = pyplot()
+    count = len(study.factors)
+    figure, axes = plt.subplots(1, count, figsize=(3.6 * count + 0.6, 3.4), squeeze=False,
+                                sharey=True)  # fmt: skip
+    for axis, factor in zip(axes[0], study.factors, strict=True):
+        rows = _effect_rows(study, table, factor)
+        x = rows[factor.name].to_numpy()
+        y = rows[objective.name].to_numpy(dtype=float)
+        groups, levels = _levels(x)
+        means = [np.nanmean(y[groups == level]) if np.any(groups == level) else np.nan
+                 for level in levels]  # fmt: skip
+        positions = levels if levels.dtype.kind in "fi" else np.arange(levels.size)
+        scatter_x = x if levels.dtype.kind in "fi" else np.searchsorted(levels, x)
+        axis.plot(scatter_x, y, "o", color="0.7", markersize=4, label="cases")
+        axis.plot(positions, means, "-o", color="tab:blue", label="mean")
+        if levels.dtype.kind not in "fi":
+            axis.set_xticks(positions, levels)
+        axis.set_xlabel(factor.name)
+        axis.grid(alpha=0.3)
+    axes[0][0].set_ylabel(objective.name)
+    axes[0][0].legend(fontsize=8)
+    figure.suptitle(f"{study.name}: main effects on {objective.name}")
+    figure.tight_layout()
+    return save(figure, path)
+
+
+def interaction_plot(study: Study, table, objective, path: Path) -> Path | None:
+    """Heat map of the mean ``objective`` over the first two factors (None with fewer)."""
+    if len(study.factors) < 2:
+        return None
+    first, second = study.factors[:2]
+    rows = table[table["feasible"].astype(bool)]
+    if rows.empty:
+        return None
+    x_groups, x_levels = _levels(rows[first.name].to_numpy())
+    y_groups, y_levels = _levels(rows[second.name].to_numpy())
+    values = rows[objective.name].to_numpy(dtype=float)
+    grid = np.full((y_levels.size, x_levels.size), np.nan)
+    for j, y_level in enumerate(y_levels):
+        for i, x_level in enumerate(x_levels):
+            inside = (x_groups == x_level) & (y_groups == y_level)
+            if inside.any():
+                grid[j, i] = np.nanmean(values[inside])
+    plt = pyplot()
+    figure, axis = plt.subplots(figsize=(6.0, 4.6))
+    image = axis.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
+    axis.set_xticks(range(x_levels.size), [_label(v) for v in x_levels], rotation=45)
+    axis.set_yticks(range(y_levels.size), [_label(v) for v in y_levels])
+    for (j, i), value in np.ndenumerate(grid):
+        if math.isfinite(value):
+            axis.text(i, j, f"{value:.4g}", ha="center", va="center", color="w", fontsize=8)
+    axis.set_xlabel(first.name)
+    axis.set_ylabel(second.name)
+    figure.colorbar(image, label=objective.name)
+    axis.set_title(f"{objective.name}: {first.name} x {second.name}")
+    figure.tight_layout()
+    return save(figure, path)
+
+
+def pareto_plot(study: Study, table, path: Path) -> Path | None:
+    """The first two objectives of every feasible case, the Pareto front joined."""
+    if len(study.objectives) < 2:
+        return None
+    first, second = study.objectives[:2]
+    rows = table[table["feasible"].astype(bool)]
+    if rows.empty:
+        return None
+    x = rows[first.name].to_numpy(dtype=float)
+    y = rows[second.name].to_numpy(dtype=float)
+    front = pareto_mask(np.column_stack([[first.score(v) for v in x],
+                                         [second.score(v) for v in y]]))  # fmt: skip
+    order = np.argsort(x[front])
+    plt = pyplot()
+    figure, axis = plt.subplots(figsize=(6.0, 4.6))
+    axis.plot(x, y, "o", color="0.7", label="feasible cases")
+    axis.plot(x[front][order], y[front][order], "-o", color="tab:red", label="Pareto front")
+    axis.set_xlabel(first.name)
+    axis.set_ylabel(second.name)
+    axis.grid(alpha=0.3)
+    axis.legend()
+    axis.set_title(f"{study.name}: Pareto front")
+    figure.tight_layout()
+    return save(figure, path)
+
+
+def _label(value) -> str:
+    return f"{value:.4g}" if isinstance(value, float | np.floating) else str(value)
+
+
+def write_plots(study: Study, table, folder) -> list[Path]:
+    """Every plot of the study into ``folder``; returns the files."""
+    folder = Path(folder)
+    files = []
+    if table.empty or not table["feasible"].astype(bool).any():
+        return files
+    for objective in study.objectives:
+        stem = objective.name.replace(":", "_")
+        files.append(main_effects_plot(study, table, objective, folder / f"effects_{stem}.png"))
+        heat = interaction_plot(study, table, objective, folder / f"interaction_{stem}.png")
+        files += [heat] if heat else []
+    pareto = pareto_plot(study, table, folder / "pareto.png")
+    return files + ([pareto] if pareto else [])
+
+
+# -- HTML ----------------------------------------------------------------------------------
+
+
+def _html_table(frame, limit: int | None = None) -> str:
+    shown = frame if limit is None else frame.head(limit)
+    return shown.to_html(index=False, border=0, classes="cases", na_rep="",
+                         float_format=lambda v: f"{v:.5g}", escape=True)  # fmt: skip
+
+
+def _image(path: Path) -> str:
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(path.stem)}">' \
+           f"<figcaption>{html.escape(path.name)}</figcaption></figure>"  # fmt: skip
+
+
+_STYLE = """
+body { font-family: sans-serif; margin: 2em; color: #222; max-width: 1200px; }
+table.cases { border-collapse: collapse; font-size: 0.85em; }
+table.cases td, table.cases th { padding: 0.2em 0.6em; border-bottom: 1px solid #ddd; }
+table.cases th { background: #f0f0f0; text-align: left; }
+figure { margin: 1em 0; } img { max-width: 100%; }
+.summary td { padding: 0.1em 1em 0.1em 0; }
+"""
+
+
+def write_html(study: Study, table, folder, plots: list[Path], setups: list[Path]) -> Path:
+    """``summary.html`` in ``folder``: counts, best cases, plots (embedded), failures, cases."""
+    folder = Path(folder)
+    columns = ["case_id", "status", "feasible",
+               *[f.name for f in study.factors], *[o.name for o in study.objectives],
+               *[c.name for c in study.constraints], "wall_time_s"]  # fmt: skip
+    counts = table["status"].value_counts().to_dict() if len(table) else {}
+    parts = [
+        f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(study.name)}"
+        f"</title><style>{_STYLE}</style></head><body>",
+        f"<h1>Set-up study: {html.escape(study.name)}</h1>",
+        f"<p>{html.escape(study.description)}</p>" if study.description else "",
+        "<table class='summary'>",
+        f"<tr><td>Analysis</td><td>{html.escape(study.analysis.label)}</td></tr>",
+        f"<tr><td>Vehicle</td><td>{html.escape(str(study.vehicle_dir))}</td></tr>",
+        f"<tr><td>Design</td><td>{html.escape(study.design.kind)}</td></tr>",
+        f"<tr><td>Cases</td><td>{len(table)} stored: "
+        + ", ".join(f"{n} {html.escape(str(s))}" for s, n in sorted(counts.items()))
+        + f"; {int(table['feasible'].astype(bool).sum()) if len(table) else 0} feasible</td></tr>",
+        f"<tr><td>Wall time</td><td>{table['wall_time_s'].sum() if len(table) else 0:.1f} s "
+        "of case time</td></tr></table>",
+    ]
+    best = best_cases(study, table)
+    if best:
+        import pandas as pd
+
+        frame = pd.DataFrame([{"objective": name, **row[columns].to_dict()}
+                              for name, row in best.items()])  # fmt: skip
+        parts += ["<h2>Best cases</h2>", _html_table(frame)]
+        if setups:
+            names = ", ".join(html.escape(p.name) for p in setups)
+            parts.append(f"<p>Best set-ups written as {names} (use with <code>--setup</code>)."
+                         "</p>")  # fmt: skip
+    parts += ["<h2>Plots</h2>", *(_image(p) for p in plots)] if plots else []
+    failures = table[~table["status"].isin(["passed", "failed"])] if len(table) else table
+    if len(failures):
+        frame = failures[["case_id", *[f.name for f in study.factors], "status", "reason"]]
+        parts += [f"<h2>Errors ({len(failures)})</h2>", _html_table(frame)]
+    if len(table):
+        parts += ["<h2>All cases</h2>", _html_table(table[columns])]
+    parts.append("</body></html>")
+    path = folder / "summary.html"
+    path.write_text("\n".join(parts))
+    return path
+
+
+def write_report(folder) -> list[Path]:
+    """Best set-up files, plots (``plots/``) and ``summary.html`` of a study folder."""
+    from fsae_mbs.studies.answers import write_best_setups
+    from fsae_mbs.studies.store import StudyReader
+
+    folder = Path(folder)
+    reader = StudyReader(folder)
+    table = reader.table()
+    setups = write_best_setups(reader.study, table, folder) if len(table) else []
+    plots = write_plots(reader.study, table, folder / "plots")
+    return [*setups, *plots, write_html(reader.study, table, folder, plots, setups)]

@@ -1,0 +1,155 @@
+"""``fsae-mbs study``: run a set-up study, show its table, write its plots and summary.
+
+Only argparse is imported at module level; the engine loads inside the handlers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def register(subparsers) -> None:
+    """Add ``fsae-mbs study run | show | plot | check``."""
+    parser = subparsers.add_parser(
+        "study",
+        help="set-up studies: many cases of one analysis over set-up factors",
+        description="Set-up studies (see docs/studies.md): a study file names the car, the "
+        "analysis, the objectives, the factors and the design; the cases run in parallel "
+        "and are stored as Parquet, one row per case.",
+    )
+    commands = parser.add_subparsers(dest="study_command", required=True, metavar="ACTION")
+
+    run = commands.add_parser("run", help="run a study file into a folder")
+    run.add_argument("study", metavar="STUDY.toml")
+    run.add_argument("--out", required=True, metavar="DIR", help="the study folder (store)")
+    run.add_argument("--workers", type=int, default=None, metavar="N",
+                     help="cases at once (default: the number of cores)")  # fmt: skip
+    run.add_argument("--dask", action="store_true",
+                     help="run on a Dask LocalCluster of --workers processes")  # fmt: skip
+    run.add_argument("--scheduler", metavar="tcp://HOST:8786",
+                     help="run on the Dask cluster at this scheduler")  # fmt: skip
+    run.add_argument("--resume", action="store_true", help="skip the cases already stored")
+    run.add_argument("--time-limit", type=float, default=None, metavar="S",
+                     help="per-case wall-time limit, s (default: the study file's [run])")  # fmt: skip
+    run.add_argument("--quick", action="store_true",
+                     help="run the events' quick variants (new case ids)")  # fmt: skip
+    run.add_argument("--limit", type=int, default=None, metavar="N",
+                     help="run only the first N cases of the design")  # fmt: skip
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.set_defaults(handler=_run)
+
+    show = commands.add_parser("show", help="table, best cases and failures of a study folder")
+    show.add_argument("folder", metavar="DIR")
+    show.add_argument("--rows", type=int, default=30, metavar="N", help="rows of the table")
+    show.set_defaults(handler=_show)
+
+    plot = commands.add_parser("plot", help="plots, best set-ups and summary.html of a folder")
+    plot.add_argument("folder", metavar="DIR")
+    plot.set_defaults(handler=_plot)
+
+    check = commands.add_parser("check", help="check a study file and count its cases")
+    check.add_argument("study", metavar="STUDY.toml")
+    check.set_defaults(handler=_check)
+
+
+def _executor(args, study):
+    from fsae_mbs.studies.executors import DaskExecutor, LocalPool
+
+    limit = args.time_limit if args.time_limit is not None else study.time_limit_s
+    if args.dask or args.scheduler:
+        return DaskExecutor(args.scheduler, args.workers, limit, study.retries)
+    return LocalPool(args.workers, limit, study.retries)
+
+
+def _run(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from fsae_mbs.report.study_report import write_report
+    from fsae_mbs.studies.runner import run_study
+    from fsae_mbs.studies.study_file import load_study
+
+    study = load_study(args.study)
+    if args.quick:
+        study = dataclasses.replace(study, analysis=dataclasses.replace(study.analysis,
+                                                                        quick=True))  # fmt: skip
+    summary = run_study(study, args.out, _executor(args, study), resume=args.resume,
+                        progress=not args.no_progress, limit=args.limit)  # fmt: skip
+    print(f"{study.name}: {summary.done} cases run ({summary.failed} errors), "
+          f"{summary.skipped} already stored, {summary.wall_time_s:.1f} s; store {args.out}")  # fmt: skip
+    if summary.interrupted:
+        print("interrupted: every finished case is stored; run again with --resume to go on",
+              file=sys.stderr)  # fmt: skip
+        return 130
+    for path in write_report(args.out):
+        print(f"  wrote {path}")
+    return 0
+
+
+def _show(args: argparse.Namespace) -> int:
+    for line in show_lines(args.folder, rows=args.rows):
+        print(line)
+    return 0
+
+
+def show_lines(folder, rows: int = 30) -> list[str]:
+    """The text of ``fsae-mbs study show``: counts, the table, best cases, failures."""
+    import pandas as pd
+
+    from fsae_mbs.studies.answers import best_cases
+    from fsae_mbs.studies.store import StudyReader
+
+    reader = StudyReader(folder)
+    study, table = reader.study, reader.table()
+    columns = ["case_id", "status", "feasible", *[f.name for f in study.factors],
+               *[o.name for o in study.objectives], "wall_time_s"]  # fmt: skip
+    counts = table["status"].value_counts().to_dict() if len(table) else {}
+    lines = [f"study {study.name}: {study.analysis.label} on {study.vehicle_dir.name}, "
+             f"design {study.design.kind}",
+             f"cases stored: {len(table)} ("
+             + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())) + ")"]  # fmt: skip
+    if table.empty:
+        return lines
+    with pd.option_context("display.width", 200, "display.max_columns", 50):
+        lines += ["", table[columns].head(rows).to_string(index=False, float_format="%.5g")]
+        if len(table) > rows:
+            lines.append(f"... {len(table) - rows} more rows")
+        best = best_cases(study, table)
+        lines += ["", "best feasible case per objective:"]
+        for objective in study.objectives:
+            if objective.name not in best:
+                lines.append(f"  {objective.name}: no feasible case")
+                continue
+            case = best[objective.name]
+            factors = ", ".join(f"{f.name}={_text(case[f.name])}" for f in study.factors)
+            lines.append(f"  {objective.name} = {float(case[objective.name]):.6g} "
+                         f"(case {case['case_id']}: {factors})")  # fmt: skip
+        errors = table[~table["status"].isin(["passed", "failed"])]
+        if len(errors):
+            lines += ["", f"errors ({len(errors)}):"]
+            lines += [f"  {row.case_id}: {row.reason.splitlines()[0] if row.reason else ''}"
+                      for row in errors.itertuples()]  # fmt: skip
+    return lines
+
+
+def _text(value) -> str:
+    return f"{value:.5g}" if isinstance(value, float) else str(value)
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from fsae_mbs.report.study_report import write_report
+
+    for path in write_report(args.folder):
+        print(f"wrote {path}")
+    return 0
+
+
+def _check(args: argparse.Namespace) -> int:
+    from fsae_mbs.studies.runner import study_tasks
+    from fsae_mbs.studies.study_file import load_study
+
+    study = load_study(args.study)
+    tasks = study_tasks(study)
+    print(f"{args.study}: study '{study.name}', {study.analysis.label}, "
+          f"{len(study.factors)} factors, design {study.design.kind}: {len(tasks)} cases")  # fmt: skip
+    return 0
