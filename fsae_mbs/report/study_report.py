@@ -94,11 +94,13 @@ def interaction_plot(study: Study, table, objective, path: Path) -> Path | None:
     plt = pyplot()
     figure, axis = plt.subplots(figsize=(6.0, 4.6))
     image = axis.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
-    axis.set_xticks(range(x_levels.size), [_label(v) for v in x_levels], rotation=45)
+    axis.set_xticks(range(x_levels.size), [_label(v) for v in x_levels])
     axis.set_yticks(range(y_levels.size), [_label(v) for v in y_levels])
+    middle = np.nanmean([np.nanmin(grid), np.nanmax(grid)])
     for (j, i), value in np.ndenumerate(grid):
         if math.isfinite(value):
-            axis.text(i, j, f"{value:.4g}", ha="center", va="center", color="w", fontsize=8)
+            colour = "k" if value > middle else "w"  # dark text on the bright (high) cells
+            axis.text(i, j, f"{value:.4g}", ha="center", va="center", color=colour, fontsize=8)
     axis.set_xlabel(first.name)
     axis.set_ylabel(second.name)
     figure.colorbar(image, label=objective.name)

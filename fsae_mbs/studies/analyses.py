@@ -8,6 +8,7 @@ that calls into them, and every call returns an :class:`~fsae_mbs.result.Outcome
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import importlib
 from dataclasses import dataclass, field
@@ -47,7 +48,8 @@ class AnalysisSpec:
     max_iterations : int
         OCP solver iteration limit.
     function : str
-        ``"module:function"`` taking ``(vehicle, **options)`` and returning an Outcome.
+        ``"module:function"`` or ``"/path/to/file.py:function"``, taking
+        ``(vehicle, **options)`` and returning an Outcome.
     options : dict
         Keyword options of the function.
     """
@@ -81,11 +83,15 @@ class AnalysisSpec:
         }  # fmt: skip
         if self.track is not None:
             data["track"] = hashlib.sha256(Path(self.track).read_bytes()).hexdigest()
+        module = self.function.rpartition(":")[0]
+        if module.endswith(".py"):
+            data["function_file"] = hashlib.sha256(Path(module).read_bytes()).hexdigest()
         return data
 
     def to_dict(self) -> dict:
         """JSON-ready form (the store's ``study.json``)."""
-        return {**self.identity(), "track": None if self.track is None else str(self.track)}
+        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        return {**data, "track": None if self.track is None else str(self.track)}
 
 
 def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec:
@@ -113,7 +119,14 @@ def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec
     if kind == "function":
         name = table.get("function", "")
         if not isinstance(name, str) or ":" not in name:
-            raise InputError("give 'module:function'", file=source, key="analysis.function")
+            raise InputError("give 'module:function' or 'file.py:function'", file=source,
+                             key="analysis.function")  # fmt: skip
+        module, _, function = name.rpartition(":")
+        if module.endswith(".py"):
+            path = (folder / module).resolve()
+            if not path.is_file():
+                raise InputError(f"{path} not found", file=source, key="analysis.function")
+            name = f"{path}:{function}"
         return AnalysisSpec("function", function=name, options=dict(table.get("options", {})))
     track = table.get("track")
     if not isinstance(track, str):
@@ -203,9 +216,21 @@ def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
 
 
 def _function(spec: AnalysisSpec, vehicle) -> Outcome:
-    module_name, _, name = spec.function.partition(":")
-    function = getattr(importlib.import_module(module_name), name)
+    module_name, _, name = spec.function.rpartition(":")
+    function = getattr(_module(module_name), name)
     outcome = function(vehicle, **spec.options)
     if not isinstance(outcome, Outcome):
         raise TypeError(f"{spec.function} returned {type(outcome).__name__}, not an Outcome")
     return outcome
+
+
+def _module(name: str):
+    """The module ``name``, or the Python file at that path."""
+    if not name.endswith(".py"):
+        return importlib.import_module(name)
+    import importlib.util
+
+    module_spec = importlib.util.spec_from_file_location(Path(name).stem, name)
+    module = importlib.util.module_from_spec(module_spec)
+    module_spec.loader.exec_module(module)
+    return module

@@ -1,0 +1,38 @@
+"""A toy analysis for the study-engine tests: an analytic function of the set-up, with
+switches that make a case raise, hang or kill its own worker process."""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import time
+from pathlib import Path
+
+from fsae_mbs.errors import SimulationError
+from fsae_mbs.result import Outcome, Status
+
+
+def score(camber_deg: float, pressure_kpa: float) -> float:
+    """The toy's metric: a bowl with its minimum at -1.5 deg and 80 kPa."""
+    return (camber_deg + 1.5) ** 2 + ((pressure_kpa - 80.0) / 10.0) ** 2
+
+
+def toy(vehicle, fail_at=None, hang_at=None, kill_at=None, kill_once_file=None, sleep_s=0.0):
+    """``score`` of the front camber and pressure; ``*_at`` a camber (deg) where the case
+    raises, hangs or kills its process (once only, with ``kill_once_file``)."""
+    camber = math.degrees(vehicle.setup.front.static_camber_rad)
+    pressure = vehicle.setup.front.tyre_pressure_pa / 1000.0
+    time.sleep(sleep_s)
+    if fail_at is not None and math.isclose(camber, fail_at):
+        raise SimulationError("toy solver diverged", time_s=0.25)
+    if hang_at is not None and math.isclose(camber, hang_at):
+        time.sleep(600)
+    if kill_at is not None and math.isclose(camber, kill_at):
+        marker = None if kill_once_file is None else Path(kill_once_file)
+        if marker is None or not marker.exists():
+            if marker is not None:
+                marker.write_text("killed once")
+            os.kill(os.getpid(), signal.SIGKILL)
+    summary = {"score": score(camber, pressure), "camber_deg": camber, "ok": True}
+    return Outcome.for_vehicle("toy", vehicle, Status.PASSED, "toy done", summary=summary)

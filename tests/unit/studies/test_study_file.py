@@ -1,0 +1,86 @@
+"""The study file is checked before any case runs; each error names the file and the key."""
+
+from __future__ import annotations
+
+import pytest
+
+from fsae_mbs.errors import InputError
+from fsae_mbs.studies.study_file import load_study
+
+
+def _refused(path, key: str, words: str = "") -> InputError:
+    with pytest.raises(InputError) as caught:
+        load_study(path)
+    error = caught.value
+    assert error.file == path, f"error names {error.file}, not the study file"
+    assert error.key == key, f"error names key {error.key!r}, expected {key!r}"
+    assert words in str(error)
+    return error
+
+
+def test_the_lap_study_loads_with_its_factors(write_study):
+    study = load_study(write_study())
+    assert [f.name for f in study.factors] == [
+        "static_camber_deg", "front.arb_rocker_lever_m", "front.damper_clicks",
+    ]  # fmt: skip
+    camber, lever, clicks = study.factors
+    assert camber.keys == ("front.static_camber_deg", "rear.static_camber_deg")
+    assert lever.levels == pytest.approx((0.03, 0.05, 0.07))  # "0.03:0.07:3"
+    assert not clicks.numeric and camber.numeric
+    assert [o.name for o in study.objectives] == ["min:lap_time_s", "max:max_lat_acc_g"]
+
+
+def test_a_wrong_top_level_key_is_refused(write_study):
+    _refused(write_study(('name = "lap_study"', 'nmae = "lap_study"')), "nmae", "unknown key")
+
+
+def test_a_wrong_key_in_a_factor_is_refused(write_study):
+    path = write_study(('range = "0.03:0.07:3"', 'rnage = "0.03:0.07:3"'))
+    _refused(path, "factors[1].rnage", "unknown key")
+
+
+def test_an_unknown_setup_parameter_is_refused(write_study):
+    path = write_study(('key = "front.arb_rocker_lever_m"', 'key = "front.arb_lever_m"'))
+    _refused(path, "factors[1].key", "front.arb_lever_m")
+
+
+def test_a_level_outside_the_parameters_range_is_refused(write_study):
+    # setup.py allows static camber in [-6, 3] deg
+    path = write_study(("levels = [-2.0, -1.0, 0.0]", "levels = [-7.0, 0.0]"))
+    _refused(path, "factors[0].levels", "outside the allowed range")
+
+
+def test_a_bad_damper_click_level_is_refused(write_study):
+    path = write_study(('"C22 R22"', '"C29 R22"'))
+    _refused(path, "factors[2].levels", "C29 R22")
+
+
+def test_an_unknown_event_is_refused(write_study):
+    path = write_study(('kind = "lap"', 'kind = "event"\nevent = "skid_pad"'),
+                       ("track = ", "# track = "), ("step_m = 1.0", ""))  # fmt: skip
+    _refused(path, "analysis.event", "skidpad")
+
+
+def test_a_target_goal_needs_its_target(write_study):
+    path = write_study(('goal = "maximise"', 'goal = "target"'))
+    _refused(path, "objectives[1].target")
+
+
+def test_a_sobol_design_needs_a_power_of_two(write_study):
+    clicks = '[[factors]]\nkey = "front.damper_clicks"\nlevels = ["C13 R13", "C22 R22"]\n'
+    path = write_study((clicks, '[design]\ntype = "sobol"\nsamples = 12\n'))
+    _refused(path, "design.samples", "power of two")
+
+
+def test_a_missing_study_file_is_refused(tmp_path):
+    _refused(tmp_path / "none.toml", None, "not found")
+
+
+def test_constraints_read_tables_item_by_item(write_study):
+    from fsae_mbs.studies.study_file import _constraint
+
+    rule = _constraint("min_fz_n >= 30", 0, write_study())
+    assert rule.holds({"min_fz_n.fl": 31.0, "min_fz_n.rl": 30.0}, passed=False)
+    assert not rule.holds({"min_fz_n.fl": 31.0, "min_fz_n.rl": 29.9}, passed=True)
+    assert not rule.holds({}, passed=True), "an absent metric cannot meet a constraint"
+    assert _constraint("passed", 1, write_study()).holds({}, passed=True)
