@@ -50,15 +50,18 @@ def main_effects_plot(study: Study, table, objective, path: Path) -> Path:
     """One panel per factor: every feasible case and the mean per level of ``objective``."""
     plt = pyplot()
     count = len(study.factors)
-    figure, axes = plt.subplots(1, count, figsize=(3.6 * count + 0.6, 3.4), squeeze=False,
-                                sharey=True)  # fmt: skip
+    figure, axes = plt.subplots(
+        1, count, figsize=(3.6 * count + 0.6, 3.4), squeeze=False, sharey=True
+    )
     for axis, factor in zip(axes[0], study.factors, strict=True):
         rows = _effect_rows(study, table, factor)
         x = rows[factor.name].to_numpy()
         y = rows[objective.name].to_numpy(dtype=float)
         groups, levels = _levels(x)
-        means = [np.nanmean(y[groups == level]) if np.any(groups == level) else np.nan
-                 for level in levels]  # fmt: skip
+        means = [
+            np.nanmean(y[groups == level]) if np.any(groups == level) else np.nan
+            for level in levels
+        ]
         positions = levels if levels.dtype.kind in "fi" else np.arange(levels.size)
         scatter_x = x if levels.dtype.kind in "fi" else np.searchsorted(levels, x)
         axis.plot(scatter_x, y, "o", color="0.7", markersize=4, label="cases")
@@ -119,8 +122,9 @@ def pareto_plot(study: Study, table, path: Path) -> Path | None:
         return None
     x = rows[first.name].to_numpy(dtype=float)
     y = rows[second.name].to_numpy(dtype=float)
-    front = pareto_mask(np.column_stack([[first.score(v) for v in x],
-                                         [second.score(v) for v in y]]))  # fmt: skip
+    front = pareto_mask(
+        np.column_stack([[first.score(v) for v in x], [second.score(v) for v in y]])
+    )
     order = np.argsort(x[front])
     plt = pyplot()
     figure, axis = plt.subplots(figsize=(6.0, 4.6))
@@ -159,14 +163,22 @@ def write_plots(study: Study, table, folder) -> list[Path]:
 
 def _html_table(frame, limit: int | None = None) -> str:
     shown = frame if limit is None else frame.head(limit)
-    return shown.to_html(index=False, border=0, classes="cases", na_rep="",
-                         float_format=lambda v: f"{v:.5g}", escape=True)  # fmt: skip
+    return shown.to_html(
+        index=False,
+        border=0,
+        classes="cases",
+        na_rep="",
+        float_format=lambda v: f"{v:.5g}",
+        escape=True,
+    )
 
 
 def _image(path: Path) -> str:
     data = base64.b64encode(Path(path).read_bytes()).decode()
-    return f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(path.stem)}">' \
-           f"<figcaption>{html.escape(path.name)}</figcaption></figure>"  # fmt: skip
+    return (
+        f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(path.stem)}">'
+        f"<figcaption>{html.escape(path.name)}</figcaption></figure>"
+    )
 
 
 _STYLE = """
@@ -182,9 +194,15 @@ figure { margin: 1em 0; } img { max-width: 100%; }
 def write_html(study: Study, table, folder, plots: list[Path], setups: list[Path]) -> Path:
     """``summary.html`` in ``folder``: counts, best cases, plots (embedded), failures, cases."""
     folder = Path(folder)
-    columns = ["case_id", "status", "feasible",
-               *[f.name for f in study.factors], *[o.name for o in study.objectives],
-               *[c.name for c in study.constraints], "wall_time_s"]  # fmt: skip
+    columns = [
+        "case_id",
+        "status",
+        "feasible",
+        *[f.name for f in study.factors],
+        *[o.name for o in study.objectives],
+        *[c.name for c in study.constraints],
+        "wall_time_s",
+    ]
     counts = table["status"].value_counts().to_dict() if len(table) else {}
     parts = [
         f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(study.name)}"
@@ -205,13 +223,13 @@ def write_html(study: Study, table, folder, plots: list[Path], setups: list[Path
     if best:
         import pandas as pd
 
-        frame = pd.DataFrame([{"objective": name, **row[columns].to_dict()}
-                              for name, row in best.items()])  # fmt: skip
+        frame = pd.DataFrame(
+            [{"objective": name, **row[columns].to_dict()} for name, row in best.items()]
+        )
         parts += ["<h2>Best cases</h2>", _html_table(frame)]
         if setups:
             names = ", ".join(html.escape(p.name) for p in setups)
-            parts.append(f"<p>Best set-ups written as {names} (use with <code>--setup</code>)."
-                         "</p>")  # fmt: skip
+            parts.append(f"<p>Best set-ups written as {names} (use with <code>--setup</code>).</p>")
     parts += ["<h2>Plots</h2>", *(_image(p) for p in plots)] if plots else []
     failures = table[~table["status"].isin(["passed", "failed"])] if len(table) else table
     if len(failures):

@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import importlib
+import importlib.util
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -76,11 +77,15 @@ class AnalysisSpec:
     def identity(self) -> dict:
         """What the case id hashes: the fields, with the track file's content hash."""
         data = {
-            "kind": self.kind, "event": self.event, "quick": self.quick,
-            "step_m": self.step_m, "scheme": self.scheme,
-            "max_iterations": self.max_iterations, "function": self.function,
+            "kind": self.kind,
+            "event": self.event,
+            "quick": self.quick,
+            "step_m": self.step_m,
+            "scheme": self.scheme,
+            "max_iterations": self.max_iterations,
+            "function": self.function,
             "options": self.options,
-        }  # fmt: skip
+        }
         if self.track is not None:
             data["track"] = hashlib.sha256(Path(self.track).read_bytes()).hexdigest()
         module = self.function.rpartition(":")[0]
@@ -108,19 +113,24 @@ def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec
     unknown = sorted(set(table) - KIND_KEYS[kind] - {"kind"})
     if unknown:
         known = ", ".join(sorted(KIND_KEYS[kind] | {"kind"}))
-        raise InputError(f"unknown key for kind = \"{kind}\" (known: {known})", file=source,
-                         key=f"analysis.{unknown[0]}")  # fmt: skip
+        raise InputError(
+            f'unknown key for kind = "{kind}" (known: {known})',
+            file=source,
+            key=f"analysis.{unknown[0]}",
+        )
     if kind == "event":
         events = event_names()
         if table.get("event") not in events:
-            raise InputError(f"unknown event (known: {', '.join(events)})", file=source,
-                             key="analysis.event")  # fmt: skip
+            raise InputError(
+                f"unknown event (known: {', '.join(events)})", file=source, key="analysis.event"
+            )
         return AnalysisSpec("event", event=table["event"], quick=bool(table.get("quick", False)))
     if kind == "function":
         name = table.get("function", "")
         if not isinstance(name, str) or ":" not in name:
-            raise InputError("give 'module:function' or 'file.py:function'", file=source,
-                             key="analysis.function")  # fmt: skip
+            raise InputError(
+                "give 'module:function' or 'file.py:function'", file=source, key="analysis.function"
+            )
         module, _, function = name.rpartition(":")
         if module.endswith(".py"):
             path = (folder / module).resolve()
@@ -136,8 +146,9 @@ def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec
         raise InputError(f"{path} not found", file=source, key="analysis.track")
     step = table.get("step_m", 0.5 if kind == "lap" else 1.0)
     if isinstance(step, bool) or not isinstance(step, int | float) or not step > 0:
-        raise InputError("a positive number of metres is required", file=source,
-                         key="analysis.step_m")  # fmt: skip
+        raise InputError(
+            "a positive number of metres is required", file=source, key="analysis.step_m"
+        )
     return AnalysisSpec(
         kind,
         track=path,
@@ -192,9 +203,13 @@ def _lap(spec: AnalysisSpec, vehicle) -> Outcome:
         **{name: values for name, values in result.channels.items()},
     }
     return Outcome.for_vehicle(
-        "lap", vehicle, Status.PASSED, "lap completed", summary=result.summary(),
+        "lap",
+        vehicle,
+        Status.PASSED,
+        "lap completed",
+        summary=result.summary(),
         channels={"lap": Result(channels)},
-    )  # fmt: skip
+    )
 
 
 def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
@@ -228,8 +243,6 @@ def _module(name: str):
     """The module ``name``, or the Python file at that path."""
     if not name.endswith(".py"):
         return importlib.import_module(name)
-    import importlib.util
-
     module_spec = importlib.util.spec_from_file_location(Path(name).stem, name)
     module = importlib.util.module_from_spec(module_spec)
     module_spec.loader.exec_module(module)

@@ -11,8 +11,14 @@ from pathlib import Path
 
 from fsae_mbs.studies.study_file import Objective, Study
 
-_AXLE_ORDER = ("tyre_pressure_kpa", "static_camber_deg", "static_toe_deg",
-               "arb_rocker_lever_m", "spring_rate_n_per_m", "damper_clicks")  # fmt: skip
+_AXLE_ORDER = (
+    "tyre_pressure_kpa",
+    "static_camber_deg",
+    "static_toe_deg",
+    "arb_rocker_lever_m",
+    "spring_rate_n_per_m",
+    "damper_clicks",
+)
 
 
 def best_cases(study: Study, table) -> dict[str, object]:
@@ -44,9 +50,12 @@ def case_setup(study: Study, case_row) -> dict:
 def setup_toml(setup: dict, comment: str) -> str:
     """A set-up (file form, :meth:`Setup.to_dict`) as TOML text that ``load_setup`` reads."""
     lines = [f"# {line}" for line in comment.splitlines()]
-    lines += ["", f"schema_version = {int(setup.get('schema_version', 1))}",
-              f"name = {_toml_value(setup['name'])}",
-              f"brake_balance_front = {_toml_value(setup['brake_balance_front'])}"]  # fmt: skip
+    lines += [
+        "",
+        f"schema_version = {int(setup.get('schema_version', 1))}",
+        f"name = {_toml_value(setup['name'])}",
+        f"brake_balance_front = {_toml_value(setup['brake_balance_front'])}",
+    ]
     for axle in ("front", "rear"):
         lines += ["", f"[{axle}]"]
         table = setup[axle]

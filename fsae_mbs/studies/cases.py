@@ -78,8 +78,15 @@ class CaseRecord:
     @classmethod
     def failed(cls, task: CaseTask, error: str, wall_time_s: float = 0.0, attempts: int = 1):
         """A record of a case that produced no outcome (killed, timed out, lost)."""
-        return cls(task.case_id, task.index, task.factors, Status.ERROR.value, error=error,
-                   wall_time_s=wall_time_s, attempts=attempts)  # fmt: skip
+        return cls(
+            task.case_id,
+            task.index,
+            task.factors,
+            Status.ERROR.value,
+            error=error,
+            wall_time_s=wall_time_s,
+            attempts=attempts,
+        )
 
 
 def vehicle_files_hash(folder: Path) -> str:
@@ -108,9 +115,12 @@ def case_id(files_hash: str, setup: dict, road_friction, analysis: AnalysisSpec)
 
     values = {k: v for k, v in setup.items() if k != "name"}
     data = {
-        "vehicle": files_hash, "setup": values, "road_friction": road_friction,
-        "analysis": analysis.identity(), "version": __version__,
-    }  # fmt: skip
+        "vehicle": files_hash,
+        "setup": values,
+        "road_friction": road_friction,
+        "analysis": analysis.identity(),
+        "version": __version__,
+    }
     text = json.dumps(to_jsonable(data), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 

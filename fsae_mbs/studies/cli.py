@@ -23,19 +23,37 @@ def register(subparsers) -> None:
     run = commands.add_parser("run", help="run a study file into a folder")
     run.add_argument("study", metavar="STUDY.toml")
     run.add_argument("--out", required=True, metavar="DIR", help="the study folder (store)")
-    run.add_argument("--workers", type=int, default=None, metavar="N",
-                     help="cases at once (default: the number of cores)")  # fmt: skip
-    run.add_argument("--dask", action="store_true",
-                     help="run on a Dask LocalCluster of --workers processes")  # fmt: skip
-    run.add_argument("--scheduler", metavar="tcp://HOST:8786",
-                     help="run on the Dask cluster at this scheduler")  # fmt: skip
+    run.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="cases at once (default: the number of cores)",
+    )
+    run.add_argument(
+        "--dask", action="store_true", help="run on a Dask LocalCluster of --workers processes"
+    )
+    run.add_argument(
+        "--scheduler", metavar="tcp://HOST:8786", help="run on the Dask cluster at this scheduler"
+    )
     run.add_argument("--resume", action="store_true", help="skip the cases already stored")
-    run.add_argument("--time-limit", type=float, default=None, metavar="S",
-                     help="per-case wall-time limit, s (default: the study file's [run])")  # fmt: skip
-    run.add_argument("--quick", action="store_true",
-                     help="run the events' quick variants (new case ids)")  # fmt: skip
-    run.add_argument("--limit", type=int, default=None, metavar="N",
-                     help="run only the first N cases of the design")  # fmt: skip
+    run.add_argument(
+        "--time-limit",
+        type=float,
+        default=None,
+        metavar="S",
+        help="per-case wall-time limit, s (default: the study file's [run])",
+    )
+    run.add_argument(
+        "--quick", action="store_true", help="run the events' quick variants (new case ids)"
+    )
+    run.add_argument(
+        "--limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="run only the first N cases of the design",
+    )
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
     run.set_defaults(handler=_run)
 
@@ -71,15 +89,24 @@ def _run(args: argparse.Namespace) -> int:
 
     study = load_study(args.study)
     if args.quick:
-        study = dataclasses.replace(study, analysis=dataclasses.replace(study.analysis,
-                                                                        quick=True))  # fmt: skip
-    summary = run_study(study, args.out, _executor(args, study), resume=args.resume,
-                        progress=not args.no_progress, limit=args.limit)  # fmt: skip
-    print(f"{study.name}: {summary.done} cases run ({summary.failed} errors), "
-          f"{summary.skipped} already stored, {summary.wall_time_s:.1f} s; store {args.out}")  # fmt: skip
+        study = dataclasses.replace(study, analysis=dataclasses.replace(study.analysis, quick=True))
+    summary = run_study(
+        study,
+        args.out,
+        _executor(args, study),
+        resume=args.resume,
+        progress=not args.no_progress,
+        limit=args.limit,
+    )
+    print(
+        f"{study.name}: {summary.done} cases run ({summary.failed} errors), "
+        f"{summary.skipped} already stored, {summary.wall_time_s:.1f} s; store {args.out}"
+    )
     if summary.interrupted:
-        print("interrupted: every finished case is stored; run again with --resume to go on",
-              file=sys.stderr)  # fmt: skip
+        print(
+            "interrupted: every finished case is stored; run again with --resume to go on",
+            file=sys.stderr,
+        )
         return 130
     for path in write_report(args.out):
         print(f"  wrote {path}")
@@ -101,13 +128,22 @@ def show_lines(folder, rows: int = 30) -> list[str]:
 
     reader = StudyReader(folder)
     study, table = reader.study, reader.table()
-    columns = ["case_id", "status", "feasible", *[f.name for f in study.factors],
-               *[o.name for o in study.objectives], "wall_time_s"]  # fmt: skip
+    columns = [
+        "case_id",
+        "status",
+        "feasible",
+        *[f.name for f in study.factors],
+        *[o.name for o in study.objectives],
+        "wall_time_s",
+    ]
     counts = table["status"].value_counts().to_dict() if len(table) else {}
-    lines = [f"study {study.name}: {study.analysis.label} on {study.vehicle_dir.name}, "
-             f"design {study.design.kind}",
-             f"cases stored: {len(table)} ("
-             + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())) + ")"]  # fmt: skip
+    lines = [
+        f"study {study.name}: {study.analysis.label} on {study.vehicle_dir.name}, "
+        f"design {study.design.kind}",
+        f"cases stored: {len(table)} ("
+        + ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
+        + ")",
+    ]
     if table.empty:
         return lines
     with pd.option_context("display.width", 200, "display.max_columns", 50):
@@ -122,13 +158,17 @@ def show_lines(folder, rows: int = 30) -> list[str]:
                 continue
             case = best[objective.name]
             factors = ", ".join(f"{f.name}={_text(case[f.name])}" for f in study.factors)
-            lines.append(f"  {objective.name} = {float(case[objective.name]):.6g} "
-                         f"(case {case['case_id']}: {factors})")  # fmt: skip
+            lines.append(
+                f"  {objective.name} = {float(case[objective.name]):.6g} "
+                f"(case {case['case_id']}: {factors})"
+            )
         errors = table[~table["status"].isin(["passed", "failed"])]
         if len(errors):
             lines += ["", f"errors ({len(errors)}):"]
-            lines += [f"  {row.case_id}: {row.reason.splitlines()[0] if row.reason else ''}"
-                      for row in errors.itertuples()]  # fmt: skip
+            lines += [
+                f"  {row.case_id}: {row.reason.splitlines()[0] if row.reason else ''}"
+                for row in errors.itertuples()
+            ]
     return lines
 
 
@@ -150,6 +190,8 @@ def _check(args: argparse.Namespace) -> int:
 
     study = load_study(args.study)
     tasks = study_tasks(study)
-    print(f"{args.study}: study '{study.name}', {study.analysis.label}, "
-          f"{len(study.factors)} factors, design {study.design.kind}: {len(tasks)} cases")  # fmt: skip
+    print(
+        f"{args.study}: study '{study.name}', {study.analysis.label}, "
+        f"{len(study.factors)} factors, design {study.design.kind}: {len(tasks)} cases"
+    )
     return 0

@@ -20,8 +20,10 @@ Case = dict[str, object]
 def full_factorial(study: Study) -> list[Case]:
     """Every combination of every factor's levels (first factor slowest)."""
     names = [f.name for f in study.factors]
-    return [dict(zip(names, combo, strict=True)) for combo in
-            itertools.product(*(f.levels for f in study.factors))]  # fmt: skip
+    return [
+        dict(zip(names, combo, strict=True))
+        for combo in itertools.product(*(f.levels for f in study.factors))
+    ]
 
 
 def one_at_a_time(study: Study) -> list[Case]:
@@ -81,12 +83,11 @@ def csv_cases(study: Study) -> list[Case]:
     for number, row in enumerate(rows, start=2):
         unknown = sorted(set(row) - known)
         if unknown:
-            raise InputError(f"unknown factor (declared: {', '.join(sorted(known))})",
-                             file=path, key=unknown[0])  # fmt: skip
+            raise InputError(
+                f"unknown factor (declared: {', '.join(sorted(known))})", file=path, key=unknown[0]
+            )
         case = {name: _number_or_text(text) for name, text in row.items()}
-        check_setup_values(
-            study_base(study), study.setup_values(case), path, f"row {number}"
-        )
+        check_setup_values(study_base(study), study.setup_values(case), path, f"row {number}")
         cases.append(case)
     if not cases:
         raise InputError("no cases", file=path)

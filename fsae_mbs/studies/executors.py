@@ -24,18 +24,24 @@ from multiprocessing.connection import wait
 
 from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 
-#: Modules the fork server imports once, so that each case starts warm.
-PRELOAD = (
-    "fsae_mbs.studies.cases", "fsae_mbs.studies.analyses", "fsae_mbs.io.vehicle_toml",
-    "fsae_mbs.tyre", "fsae_mbs.events.runners", "fsae_mbs.mbs.simulation",
-    "fsae_mbs.reduced.lapsim", "fsae_mbs.reduced.envelope", "fsae_mbs.reduced.track",
-)  # fmt: skip
+#: Modules the fork server imports once, so that each case starts warm: always, and by
+#: the kind of analysis the cases run.
+PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.io.vehicle_toml", "fsae_mbs.tyre")
+PRELOAD_BY_KIND = {
+    "event": ("fsae_mbs.events.runners", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
+    "lap": ("fsae_mbs.reduced.lapsim", "fsae_mbs.reduced.envelope", "fsae_mbs.reduced.track"),
+    "ocp": ("fsae_mbs.reduced.ocp", "fsae_mbs.reduced.track"),
+}
 _POLL_S = 0.5
 
 
-def _context():
+def _context(tasks: list[CaseTask]):
+    """The fork-server context; its preload takes effect when the server first starts (once
+    per process)."""
+    kinds = {task.analysis.kind for task in tasks}
+    modules = [*PRELOAD, *(m for kind in sorted(kinds) for m in PRELOAD_BY_KIND.get(kind, ()))]
     context = multiprocessing.get_context("forkserver")
-    context.set_forkserver_preload(list(PRELOAD))
+    context.set_forkserver_preload(modules)
     return context
 
 
@@ -79,7 +85,8 @@ class LocalPool:
 
     def map(self, tasks: Iterable[CaseTask]) -> Iterator[CaseRecord]:
         """Run the tasks; yields each case's record when it finishes."""
-        context = _context()
+        tasks = list(tasks)
+        context = _context(tasks)
         pending = deque((task, 1) for task in tasks)
         running: list[_Running] = []
         try:
@@ -87,8 +94,10 @@ class LocalPool:
                 while pending and len(running) < self.workers:
                     task, attempt = pending.popleft()
                     running.append(self._start(context, task, attempt))
-                wait([r.connection for r in running] + [r.process.sentinel for r in running],
-                     timeout=_POLL_S)  # fmt: skip
+                wait(
+                    [r.connection for r in running] + [r.process.sentinel for r in running],
+                    timeout=_POLL_S,
+                )
                 for item in list(running):
                     record = self._check(item, pending)
                     if record is not _STILL_RUNNING:
@@ -125,14 +134,21 @@ class LocalPool:
             if item.attempt <= self.retries:
                 pending.appendleft((item.task, item.attempt + 1))
                 return None
-            return CaseRecord.failed(item.task, f"worker process died (exit code {code}) "
-                                     f"after {item.attempt} attempts", elapsed, item.attempt)  # fmt: skip
+            return CaseRecord.failed(
+                item.task,
+                f"worker process died (exit code {code}) after {item.attempt} attempts",
+                elapsed,
+                item.attempt,
+            )
         if self.time_limit_s is not None and elapsed > self.time_limit_s:
             item.process.kill()
             item.process.join()
             return CaseRecord.failed(
-                item.task, f"time limit: killed after {elapsed:.1f} s (limit "
-                f"{self.time_limit_s:g} s)", elapsed, item.attempt)  # fmt: skip
+                item.task,
+                f"time limit: killed after {elapsed:.1f} s (limit {self.time_limit_s:g} s)",
+                elapsed,
+                item.attempt,
+            )
         return _STILL_RUNNING
 
 
@@ -159,8 +175,13 @@ class DaskExecutor:
     same paths (a shared file system) on a remote cluster.
     """
 
-    def __init__(self, scheduler: str | None = None, workers: int | None = None,
-                 time_limit_s=None, retries: int = 1):  # fmt: skip
+    def __init__(
+        self,
+        scheduler: str | None = None,
+        workers: int | None = None,
+        time_limit_s=None,
+        retries: int = 1,
+    ):
         from fsae_mbs.errors import require_extra
 
         require_extra("distributed", "cluster")
@@ -183,8 +204,12 @@ class DaskExecutor:
         with dask.config.set({"distributed.scheduler.allowed-failures": self.retries}):
             cluster = None
             if self.scheduler is None:
-                cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
-                                       processes=True, dashboard_address=None)  # fmt: skip
+                cluster = LocalCluster(
+                    n_workers=self.workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=None,
+                )
             client = Client(self.scheduler or cluster)
             try:
                 yield from self._run(client, deque(tasks))
@@ -202,8 +227,7 @@ class DaskExecutor:
                 slots = max(1, sum(client.nthreads().values()))
                 while pending and len(running) < slots:
                     task = pending.popleft()
-                    future = client.submit(evaluate, task, key=f"case-{task.case_id}",
-                                           pure=False)  # fmt: skip
+                    future = client.submit(evaluate, task, key=f"case-{task.case_id}", pure=False)
                     running[future] = (task, time.perf_counter())
                 try:
                     dask_wait(list(running), timeout=_POLL_S, return_when="FIRST_COMPLETED")
@@ -221,8 +245,9 @@ class DaskExecutor:
             return future.result()
         except Exception as error:  # noqa: BLE001 - a lost worker is data, the study goes on
             elapsed = time.perf_counter() - submitted
-            return CaseRecord.failed(task, f"{type(error).__name__}: {error}", elapsed,
-                                     self.retries + 1)  # fmt: skip
+            return CaseRecord.failed(
+                task, f"{type(error).__name__}: {error}", elapsed, self.retries + 1
+            )
 
     def _enforce_limit(self, client, running: dict) -> Iterator[CaseRecord]:
         if self.time_limit_s is None:
@@ -240,5 +265,9 @@ class DaskExecutor:
         for future in late:
             task, submitted = running.pop(future)
             elapsed = now - submitted
-            yield CaseRecord.failed(task, f"time limit: cancelled after {elapsed:.1f} s (limit "
-                                    f"{self.time_limit_s:g} s), worker restarted", elapsed)  # fmt: skip
+            yield CaseRecord.failed(
+                task,
+                f"time limit: cancelled after {elapsed:.1f} s (limit "
+                f"{self.time_limit_s:g} s), worker restarted",
+                elapsed,
+            )

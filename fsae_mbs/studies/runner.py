@@ -43,13 +43,30 @@ def study_tasks(study: Study, channels_dir: Path | None = None) -> list[CaseTask
         if identity in seen:
             continue
         seen.add(identity)
-        tasks.append(CaseTask(identity, index, case, study.vehicle_dir, values,
-                              study.road_friction, study.analysis, channels_dir))  # fmt: skip
+        tasks.append(
+            CaseTask(
+                identity,
+                index,
+                case,
+                study.vehicle_dir,
+                values,
+                study.road_friction,
+                study.analysis,
+                channels_dir,
+            )
+        )
     return tasks
 
 
-def run_study(study: Study, out, executor, resume: bool = False, progress: bool = True,
-              keep_records: bool = False, limit: int | None = None) -> RunSummary:  # fmt: skip
+def run_study(
+    study: Study,
+    out,
+    executor,
+    resume: bool = False,
+    progress: bool = True,
+    keep_records: bool = False,
+    limit: int | None = None,
+) -> RunSummary:
     """Run ``study`` into the folder ``out`` on ``executor`` (LocalPool or DaskExecutor).
 
     Parameters
@@ -111,8 +128,7 @@ def _bar(total: int, skipped: int, executor, show: bool):
         return None
     from tqdm import tqdm
 
-    return tqdm(total=total, initial=skipped, unit="case", desc=executor.label,
-                dynamic_ncols=True)  # fmt: skip
+    return tqdm(total=total, initial=skipped, unit="case", desc=executor.label, dynamic_ncols=True)
 
 
 def _check_metrics(study: Study, record: CaseRecord) -> None:

@@ -31,16 +31,29 @@ from fsae_mbs.errors import InputError
 from fsae_mbs.result import json_text, to_jsonable
 from fsae_mbs.studies.analyses import AnalysisSpec
 from fsae_mbs.studies.cases import CaseRecord
-from fsae_mbs.studies.study_file import Constraint, Design, Factor, Objective, Study
+from fsae_mbs.studies.study_file import Design, Factor, Objective, Study
 
 CASES = "cases"
 STUDY_JSON = "study.json"
 #: Columns every store has, in order, before the factor, objective and constraint columns.
 FIXED_COLUMNS = (
-    "case_id", "case_index", "status", "feasible", "reason", "error", "wall_time_s",
-    "analysis_time_s", "attempts", "worker", "finished_at", "analysis", "vehicle_files_hash",
-    "vehicle_hash", "setup_hash", "package_version",
-)  # fmt: skip
+    "case_id",
+    "case_index",
+    "status",
+    "feasible",
+    "reason",
+    "error",
+    "wall_time_s",
+    "analysis_time_s",
+    "attempts",
+    "worker",
+    "finished_at",
+    "analysis",
+    "vehicle_files_hash",
+    "vehicle_hash",
+    "setup_hash",
+    "package_version",
+)
 
 
 def schema(study: Study):
@@ -48,14 +61,23 @@ def schema(study: Study):
     import pyarrow as pa
 
     fields = [
-        ("case_id", pa.string()), ("case_index", pa.int64()), ("status", pa.string()),
-        ("feasible", pa.bool_()), ("reason", pa.string()), ("error", pa.string()),
-        ("wall_time_s", pa.float64()), ("analysis_time_s", pa.float64()),
-        ("attempts", pa.int64()), ("worker", pa.string()),
-        ("finished_at", pa.timestamp("ms", tz="UTC")), ("analysis", pa.string()),
-        ("vehicle_files_hash", pa.string()), ("vehicle_hash", pa.string()),
-        ("setup_hash", pa.string()), ("package_version", pa.string()),
-    ]  # fmt: skip
+        ("case_id", pa.string()),
+        ("case_index", pa.int64()),
+        ("status", pa.string()),
+        ("feasible", pa.bool_()),
+        ("reason", pa.string()),
+        ("error", pa.string()),
+        ("wall_time_s", pa.float64()),
+        ("analysis_time_s", pa.float64()),
+        ("attempts", pa.int64()),
+        ("worker", pa.string()),
+        ("finished_at", pa.timestamp("ms", tz="UTC")),
+        ("analysis", pa.string()),
+        ("vehicle_files_hash", pa.string()),
+        ("vehicle_hash", pa.string()),
+        ("setup_hash", pa.string()),
+        ("package_version", pa.string()),
+    ]
     fields += [(f.name, pa.float64() if f.numeric else pa.string()) for f in study.factors]
     fields += [(o.name, pa.float64()) for o in study.objectives]
     fields += [(c.name, pa.bool_()) for c in study.constraints]
@@ -127,8 +149,9 @@ class StudyStore:
         if resume and existing:
             stored = StudyReader(self.folder).study
             if [f.name for f in stored.factors] != [f.name for f in study.factors]:
-                raise InputError("the stored study has other factors: use another --out",
-                                 file=self.folder)  # fmt: skip
+                raise InputError(
+                    "the stored study has other factors: use another --out", file=self.folder
+                )
         self.cases_dir.mkdir(parents=True, exist_ok=True)
         self._schema = schema(study)
         _atomic_text(self.folder / STUDY_JSON, json_text(study_to_json(study)))
@@ -190,27 +213,35 @@ def _atomic_text(path: Path, text: str) -> None:
 
 def study_to_json(study: Study) -> dict:
     """The resolved study as JSON-ready data (what :func:`study_from_json` reads)."""
-    return to_jsonable({
-        "schema_version": 1,
-        "name": study.name,
-        "description": study.description,
-        "source": str(study.source.resolve()),
-        "vehicle_dir": str(study.vehicle_dir),
-        "base_setup": study.base_setup,
-        "road_friction": study.road_friction,
-        "analysis": study.analysis.to_dict(),
-        "objectives": [{"metric": o.metric, "goal": o.goal, "target": o.target}
-                       for o in study.objectives],
-        "constraints": [c.text for c in study.constraints],
-        "factors": [{"name": f.name, "keys": list(f.keys), "levels": list(f.levels)}
-                    for f in study.factors],
-        "design": {"kind": study.design.kind, "samples": study.design.samples,
-                   "seed": study.design.seed,
-                   "file": None if study.design.file is None else str(study.design.file)},
-        "time_limit_s": study.time_limit_s,
-        "retries": study.retries,
-        "save_channels": study.save_channels,
-    })  # fmt: skip
+    return to_jsonable(
+        {
+            "schema_version": 1,
+            "name": study.name,
+            "description": study.description,
+            "source": str(study.source.resolve()),
+            "vehicle_dir": str(study.vehicle_dir),
+            "base_setup": study.base_setup,
+            "road_friction": study.road_friction,
+            "analysis": study.analysis.to_dict(),
+            "objectives": [
+                {"metric": o.metric, "goal": o.goal, "target": o.target} for o in study.objectives
+            ],
+            "constraints": [c.text for c in study.constraints],
+            "factors": [
+                {"name": f.name, "keys": list(f.keys), "levels": list(f.levels)}
+                for f in study.factors
+            ],
+            "design": {
+                "kind": study.design.kind,
+                "samples": study.design.samples,
+                "seed": study.design.seed,
+                "file": None if study.design.file is None else str(study.design.file),
+            },
+            "time_limit_s": study.time_limit_s,
+            "retries": study.retries,
+            "save_channels": study.save_channels,
+        }
+    )
 
 
 def study_from_json(data: dict, source: Path) -> Study:
@@ -231,14 +262,19 @@ def study_from_json(data: dict, source: Path) -> Study:
         analysis=AnalysisSpec(**analysis, track=None if track is None else Path(track)),
         objectives=tuple(Objective(**o) for o in data["objectives"]),
         constraints=tuple(_constraint(t, i, source) for i, t in enumerate(data["constraints"])),
-        factors=tuple(Factor(f["name"], tuple(f["keys"]), tuple(f["levels"]))
-                      for f in data["factors"]),
-        design=Design(design["kind"], design["samples"], design["seed"],
-                      None if design["file"] is None else Path(design["file"])),
+        factors=tuple(
+            Factor(f["name"], tuple(f["keys"]), tuple(f["levels"])) for f in data["factors"]
+        ),
+        design=Design(
+            design["kind"],
+            design["samples"],
+            design["seed"],
+            None if design["file"] is None else Path(design["file"]),
+        ),
         time_limit_s=data.get("time_limit_s"),
         retries=int(data.get("retries", 1)),
         save_channels=bool(data.get("save_channels", False)),
-    )  # fmt: skip
+    )
 
 
 class StudyReader:

@@ -207,9 +207,18 @@ class Study:
 # -- reading -----------------------------------------------------------------------------
 
 _TOP_KEYS = {
-    "schema_version", "name", "description", "vehicle", "analysis", "objectives",
-    "constraints", "factors", "design", "run", "store",
-}  # fmt: skip
+    "schema_version",
+    "name",
+    "description",
+    "vehicle",
+    "analysis",
+    "objectives",
+    "constraints",
+    "factors",
+    "design",
+    "run",
+    "store",
+}
 
 
 def load_study(path: str | Path) -> Study:
@@ -249,7 +258,9 @@ def study_from_dict(data: dict, source: Path) -> Study:
         else:
             vehicle = load_vehicle(vehicle_dir, setup=load_setup(_resolve(setup_file, folder)))
     except InputError as error:
-        raise InputError(f"the vehicle cannot be read: {error}", file=source, key="vehicle")
+        raise InputError(
+            f"the vehicle cannot be read: {error}", file=source, key="vehicle"
+        ) from None
     road = vehicle_table.get("road_friction")
     if road is not None:
         _finite(road, source, "vehicle.road_friction", low=0.0, high=2.0)
@@ -271,8 +282,9 @@ def study_from_dict(data: dict, source: Path) -> Study:
         _objective(table, i, source) for i, table in enumerate(_list(data, "objectives", source))
     )
     if not objectives:
-        raise InputError("a study needs at least one [[objectives]] entry", file=source,
-                         key="objectives")  # fmt: skip
+        raise InputError(
+            "a study needs at least one [[objectives]] entry", file=source, key="objectives"
+        )
     constraints = tuple(
         _constraint(text, i, source) for i, text in enumerate(data.get("constraints", []))
     )
@@ -335,7 +347,7 @@ def check_setup_values(base, values: dict, source: Path, key: str) -> None:
     try:
         base.with_values(values)
     except InputError as error:
-        raise InputError(f"{values}: {error.problem} ({error.key})", file=source, key=key)
+        raise InputError(f"{values}: {error.problem} ({error.key})", file=source, key=key) from None
 
 
 def _range(text, source: Path, key: str) -> tuple[float, ...]:
@@ -385,22 +397,27 @@ def _design(table, folder: Path, source: Path, factors) -> Design:
     _known(table, {"type", "samples", "seed", "file"}, source, "design.")
     kind = table.get("type", "full_factorial")
     if kind not in DESIGNS:
-        raise InputError(f"design type is one of {', '.join(DESIGNS)}", file=source,
-                         key="design.type")  # fmt: skip
+        raise InputError(
+            f"design type is one of {', '.join(DESIGNS)}", file=source, key="design.type"
+        )
     samples = table.get("samples", 0)
     if kind in ("latin_hypercube", "sobol"):
         if not isinstance(samples, int) or samples < 1:
             raise InputError("a positive integer is required", file=source, key="design.samples")
         if kind == "sobol" and samples & (samples - 1):
-            raise InputError("a Sobol design takes a power of two samples (8, 16, 32, ...)",
-                             file=source, key="design.samples")  # fmt: skip
+            raise InputError(
+                "a Sobol design takes a power of two samples (8, 16, 32, ...)",
+                file=source,
+                key="design.samples",
+            )
     if kind != "csv":
         for i, factor in enumerate(factors):
             if not factor.levels:
                 raise InputError("give 'levels' or 'range'", file=source, key=f"factors[{i}]")
             if kind in ("latin_hypercube", "sobol") and not factor.numeric:
-                raise InputError("a sampled design needs numeric levels", file=source,
-                                 key=f"factors[{i}].levels")  # fmt: skip
+                raise InputError(
+                    "a sampled design needs numeric levels", file=source, key=f"factors[{i}].levels"
+                )
     file = _path(table, "file", folder, source, "design.") if kind == "csv" else None
     return Design(kind, int(samples), int(table.get("seed", 0)), file)
 
@@ -411,8 +428,9 @@ def _design(table, folder: Path, source: Path, factors) -> Design:
 def _known(table: dict, known: set[str], source: Path, prefix: str) -> None:
     unknown = sorted(set(table) - known)
     if unknown:
-        raise InputError(f"unknown key (known: {', '.join(sorted(known))})", file=source,
-                         key=prefix + unknown[0])  # fmt: skip
+        raise InputError(
+            f"unknown key (known: {', '.join(sorted(known))})", file=source, key=prefix + unknown[0]
+        )
 
 
 def _table(data: dict, key: str, source: Path) -> dict:

@@ -48,3 +48,14 @@ levels = [70.0, 90.0]
         return path
 
     return make
+
+
+@pytest.fixture(scope="session")
+def toy_score():
+    """The toy analysis's metric as a function of front camber (deg) and pressure (kPa)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("toy_analysis", TOY)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.score

@@ -14,8 +14,9 @@ from fsae_mbs.result import Outcome, Status
 
 
 def score(camber_deg: float, pressure_kpa: float) -> float:
-    """The toy's metric: a bowl with its minimum at -1.5 deg and 80 kPa."""
-    return (camber_deg + 1.5) ** 2 + ((pressure_kpa - 80.0) / 10.0) ** 2
+    """The toy's metric: a bowl with its minimum at -1.2 deg and 83 kPa (of the test levels
+    camber -1 deg and 90 kPa come closest)."""
+    return (camber_deg + 1.2) ** 2 + ((pressure_kpa - 83.0) / 10.0) ** 2
 
 
 def toy(vehicle, fail_at=None, hang_at=None, kill_at=None, kill_once_file=None, sleep_s=0.0):

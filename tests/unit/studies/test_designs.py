@@ -18,13 +18,17 @@ def test_full_factorial_is_every_combination(write_study):
 
 
 def test_one_at_a_time_varies_one_factor_from_the_base(write_study):
-    study = load_study(write_study(("\"C22 R22\"]", "\"C22 R22\"]\n\n[design]\ntype = "
-                                    "\"one_at_a_time\"")))  # fmt: skip
+    study = load_study(
+        write_study(('"C22 R22"]', '"C22 R22"]\n\n[design]\ntype = "one_at_a_time"'))
+    )
     cases = make_cases(study)
     base = cases[0]
     # baseline.toml: camber 0.0, lever 0.05, clicks "C13 R13": each base level appears once
-    assert base == {"static_camber_deg": 0.0, "front.arb_rocker_lever_m": 0.05,
-                    "front.damper_clicks": "C13 R13"}  # fmt: skip
+    assert base == {
+        "static_camber_deg": 0.0,
+        "front.arb_rocker_lever_m": 0.05,
+        "front.damper_clicks": "C13 R13",
+    }
     assert len(cases) == 1 + 2 + 2 + 1
     for case in cases[1:]:
         assert sum(case[k] != base[k] for k in base) == 1
@@ -47,14 +51,21 @@ def test_csv_cases_are_read_and_checked(write_study, tmp_path):
     from fsae_mbs.errors import InputError
 
     table = tmp_path / "cases.csv"
-    table.write_text("static_camber_deg,front.arb_rocker_lever_m,front.damper_clicks\n"
-                     "-1.0,0.04,C13 R13\n-0.5,0.06,C22 R22\n")  # fmt: skip
-    study = load_study(write_study(('"C22 R22"]', '"C22 R22"]\n\n[design]\ntype = "csv"\n'
-                                    'file = "cases.csv"')))  # fmt: skip
-    assert make_cases(study)[1] == {"static_camber_deg": -0.5, "front.arb_rocker_lever_m": 0.06,
-                                    "front.damper_clicks": "C22 R22"}  # fmt: skip
-    table.write_text("static_camber_deg,front.arb_rocker_lever_m,front.damper_clicks\n"
-                     "-1.0,0.5,C13 R13\n")  # fmt: skip
+    table.write_text(
+        "static_camber_deg,front.arb_rocker_lever_m,front.damper_clicks\n"
+        "-1.0,0.04,C13 R13\n-0.5,0.06,C22 R22\n"
+    )
+    study = load_study(
+        write_study(('"C22 R22"]', '"C22 R22"]\n\n[design]\ntype = "csv"\nfile = "cases.csv"'))
+    )
+    assert make_cases(study)[1] == {
+        "static_camber_deg": -0.5,
+        "front.arb_rocker_lever_m": 0.06,
+        "front.damper_clicks": "C22 R22",
+    }
+    table.write_text(
+        "static_camber_deg,front.arb_rocker_lever_m,front.damper_clicks\n-1.0,0.5,C13 R13\n"
+    )
     with pytest.raises(InputError, match="row 2") as caught:
         make_cases(study)
     assert caught.value.file == table

@@ -21,8 +21,10 @@ def _refused(path, key: str, words: str = "") -> InputError:
 def test_the_lap_study_loads_with_its_factors(write_study):
     study = load_study(write_study())
     assert [f.name for f in study.factors] == [
-        "static_camber_deg", "front.arb_rocker_lever_m", "front.damper_clicks",
-    ]  # fmt: skip
+        "static_camber_deg",
+        "front.arb_rocker_lever_m",
+        "front.damper_clicks",
+    ]
     camber, lever, clicks = study.factors
     assert camber.keys == ("front.static_camber_deg", "rear.static_camber_deg")
     assert lever.levels == pytest.approx((0.03, 0.05, 0.07))  # "0.03:0.07:3"
@@ -56,8 +58,11 @@ def test_a_bad_damper_click_level_is_refused(write_study):
 
 
 def test_an_unknown_event_is_refused(write_study):
-    path = write_study(('kind = "lap"', 'kind = "event"\nevent = "skid_pad"'),
-                       ("track = ", "# track = "), ("step_m = 1.0", ""))  # fmt: skip
+    path = write_study(
+        ('kind = "lap"', 'kind = "event"\nevent = "skid_pad"'),
+        ("track = ", "# track = "),
+        ("step_m = 1.0", ""),
+    )
     _refused(path, "analysis.event", "skidpad")
 
 
