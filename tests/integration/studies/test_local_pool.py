@@ -81,6 +81,11 @@ def test_the_best_setup_file_loads_and_holds_the_best_case(toy_study, tmp_path):
     assert best.rear == load_setup(REPO / "vehicles/fsae_reference/setups/baseline.toml").rear
     names = {f.name for f in files}
     assert {"summary.html", "pareto.png", "effects_min_score.png"} <= names
+    from fsae_mbs.studies.cli import show_lines
+
+    text = "\n".join(show_lines(tmp_path / "out"))
+    best_id = StudyReader(tmp_path / "out").table().sort_values("min:score")["case_id"].iloc[0]
+    assert "6 passed" in text and f"min:score = 0.53 (case {best_id}" in text
     html = (tmp_path / "out" / "summary.html").read_text()
     assert html.count("data:image/png;base64,") == len([f for f in files if f.suffix == ".png"])
 

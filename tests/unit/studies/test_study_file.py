@@ -89,3 +89,19 @@ def test_constraints_read_tables_item_by_item(write_study):
     assert not rule.holds({"min_fz_n.fl": 31.0, "min_fz_n.rl": 29.9}, passed=True)
     assert not rule.holds({}, passed=True), "an absent metric cannot meet a constraint"
     assert _constraint("passed", 1, write_study()).holds({}, passed=True)
+
+
+def test_the_command_refuses_a_wrong_key_naming_file_and_key(write_study, capsys):
+    from fsae_mbs.cli import main
+
+    path = write_study(('metric = "lap_time_s"', 'metrc = "lap_time_s"'))
+    assert main(["study", "check", str(path)]) == 2
+    error = capsys.readouterr().err
+    assert str(path) in error and "'objectives[0].metrc'" in error
+
+
+def test_the_command_counts_the_cases_of_a_good_file(write_study, capsys):
+    from fsae_mbs.cli import main
+
+    assert main(["study", "check", str(write_study())]) == 0
+    assert "18 cases" in capsys.readouterr().out  # 3 cambers x 3 levers x 2 clicks
