@@ -63,6 +63,18 @@ def timed_run(study, out: Path, workers: int) -> tuple[float, float]:
     return wall, float(table["analysis_time_s"].sum())
 
 
+def pool_start_s(study) -> float:
+    """Wall time of starting the local pool's fork server (once per run, not per case), s."""
+    from fsae_mbs.studies.executors import _context
+    from fsae_mbs.studies.runner import study_tasks
+
+    started = time.perf_counter()
+    process = _context(study_tasks(study)[:1]).Process(target=time.sleep, args=(0.0,))
+    process.start()
+    process.join()
+    return time.perf_counter() - started
+
+
 def build_and_static_s() -> float:
     """Wall time of one vehicle load, model build and static solve, s."""
     from fsae_mbs.mbs import solve_static
@@ -82,11 +94,13 @@ def main() -> None:
     study = load_study(write_study(folder, args.event, args.cases, args.quick))
     kind = "quick" if args.quick else "full"
     print(f"{args.cases} {kind} {args.event} events per run")
+    start = pool_start_s(study)
     one, analysis_one = timed_run(study, folder / "one", 1)
     two, _ = timed_run(study, folder / "two", 2)
     per_event = analysis_one / args.cases
     overhead = (one - analysis_one) / args.cases
     build = build_and_static_s()
+    print(f"{'pool start (once per run)':<34}{start:>9.2f} s")
     print(f"{'1 worker':<34}{one:>9.1f} s")
     print(f"{'2 workers':<34}{two:>9.1f} s   speed-up {one / two:.2f}x (target >= 1.8x)")
     print(f"{'mean event wall time':<34}{per_event:>9.2f} s")
