@@ -22,6 +22,7 @@ SUBCOMMAND_MODULES = (
     "fsae_mbs.events.cli",
     "fsae_mbs.lapsim.cli",
     "fsae_mbs.ocp.cli",
+    "fsae_mbs.studies.cli",
 )
 
 

@@ -1,0 +1,224 @@
+"""The one adapter between the study engine and the analyses it runs.
+
+A study runs one analysis per case: an FSAE event (full or quick), the quasi-static lap
+on a track, the minimum-lap-time optimal control on a track, or a Python function named
+``"module:function"`` (a user's own analysis). :func:`run_analysis` is the only place
+that calls into them, and every call returns an :class:`~fsae_mbs.result.Outcome`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import importlib
+import importlib.util
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fsae_mbs.errors import InputError
+from fsae_mbs.result import Outcome
+
+KINDS = ("event", "lap", "ocp", "function")
+#: Keys of each kind's [analysis] table besides ``kind``.
+KIND_KEYS = {
+    "event": {"event", "quick"},
+    "lap": {"track", "step_m"},
+    "ocp": {"track", "step_m", "scheme", "max_iterations"},
+    "function": {"function", "options"},
+}
+
+
+@dataclass(frozen=True)
+class AnalysisSpec:
+    """What one case runs; plain data, picklable, the same in every worker.
+
+    Attributes
+    ----------
+    kind : str
+        ``"event"``, ``"lap"``, ``"ocp"`` or ``"function"``.
+    event : str
+        The registered event name (``kind = "event"``): ``"skidpad"``, ``"brake"``, ...
+    quick : bool
+        Run the event's quick variant.
+    track : Path, optional
+        The track CSV (lap and OCP).
+    step_m : float
+        Track resolution, m.
+    scheme : str
+        OCP transcription (``"trapezoidal"`` or ``"radau"``).
+    max_iterations : int
+        OCP solver iteration limit.
+    function : str
+        ``"module:function"`` or ``"/path/to/file.py:function"``, taking
+        ``(vehicle, **options)`` and returning an Outcome.
+    options : dict
+        Keyword options of the function.
+    """
+
+    kind: str
+    event: str = ""
+    quick: bool = False
+    track: Path | None = None
+    step_m: float = 0.5
+    scheme: str = "trapezoidal"
+    max_iterations: int = 1000
+    function: str = ""
+    options: dict = field(default_factory=dict)
+
+    @property
+    def label(self) -> str:
+        """A short name: ``"skidpad (quick)"``, ``"lap fsae_autocross"``."""
+        if self.kind == "event":
+            return self.event + (" (quick)" if self.quick else "")
+        if self.kind in ("lap", "ocp"):
+            return f"{self.kind} {self.track.stem}"
+        return self.function
+
+    def identity(self) -> dict:
+        """What the case id hashes: the fields, with the track file's content hash."""
+        data = {
+            "kind": self.kind,
+            "event": self.event,
+            "quick": self.quick,
+            "step_m": self.step_m,
+            "scheme": self.scheme,
+            "max_iterations": self.max_iterations,
+            "function": self.function,
+            "options": self.options,
+        }
+        if self.track is not None:
+            data["track"] = hashlib.sha256(Path(self.track).read_bytes()).hexdigest()
+        module = self.function.rpartition(":")[0]
+        if module.endswith(".py"):
+            data["function_file"] = hashlib.sha256(Path(module).read_bytes()).hexdigest()
+        return data
+
+    def to_dict(self) -> dict:
+        """JSON-ready form (the store's ``study.json``)."""
+        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        return {**data, "track": None if self.track is None else str(self.track)}
+
+
+def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec:
+    """Check the study file's ``[analysis]`` table and build the spec.
+
+    Raises
+    ------
+    InputError
+        For an unknown kind, an unknown event, an unknown key or a missing track.
+    """
+    kind = table.get("kind")
+    if kind not in KINDS:
+        raise InputError(f"kind is one of {', '.join(KINDS)}", file=source, key="analysis.kind")
+    unknown = sorted(set(table) - KIND_KEYS[kind] - {"kind"})
+    if unknown:
+        known = ", ".join(sorted(KIND_KEYS[kind] | {"kind"}))
+        raise InputError(
+            f'unknown key for kind = "{kind}" (known: {known})',
+            file=source,
+            key=f"analysis.{unknown[0]}",
+        )
+    if kind == "event":
+        events = event_names()
+        if table.get("event") not in events:
+            raise InputError(
+                f"unknown event (known: {', '.join(events)})", file=source, key="analysis.event"
+            )
+        return AnalysisSpec("event", event=table["event"], quick=bool(table.get("quick", False)))
+    if kind == "function":
+        name = table.get("function", "")
+        if not isinstance(name, str) or ":" not in name:
+            raise InputError(
+                "give 'module:function' or 'file.py:function'", file=source, key="analysis.function"
+            )
+        module, _, function = name.rpartition(":")
+        if module.endswith(".py"):
+            path = (folder / module).resolve()
+            if not path.is_file():
+                raise InputError(f"{path} not found", file=source, key="analysis.function")
+            name = f"{path}:{function}"
+        return AnalysisSpec("function", function=name, options=dict(table.get("options", {})))
+    track = table.get("track")
+    if not isinstance(track, str):
+        raise InputError("missing track file", file=source, key="analysis.track")
+    path = (folder / track).resolve()
+    if not path.is_file():
+        raise InputError(f"{path} not found", file=source, key="analysis.track")
+    step = table.get("step_m", 0.5 if kind == "lap" else 1.0)
+    if isinstance(step, bool) or not isinstance(step, int | float) or not step > 0:
+        raise InputError(
+            "a positive number of metres is required", file=source, key="analysis.step_m"
+        )
+    return AnalysisSpec(
+        kind,
+        track=path,
+        step_m=float(step),
+        scheme=str(table.get("scheme", "trapezoidal")),
+        max_iterations=int(table.get("max_iterations", 1000)),
+    )
+
+
+def event_names() -> tuple[str, ...]:
+    """The registered events."""
+    from fsae_mbs.events.registry import NAMES
+
+    return NAMES
+
+
+def run_analysis(spec: AnalysisSpec, vehicle) -> Outcome:
+    """Run the case's analysis on ``vehicle`` (its set-up in force); always an Outcome.
+
+    Exceptions from the analysis propagate: the study's worker stores them as errors.
+    """
+    if spec.kind == "event":
+        return _event(spec, vehicle)
+    if spec.kind == "lap":
+        return _lap(spec, vehicle)
+    if spec.kind == "ocp":
+        return _ocp(spec, vehicle)
+    return _function(spec, vehicle)
+
+
+def _event(spec: AnalysisSpec, vehicle) -> Outcome:
+    from fsae_mbs.events.registry import run_event
+
+    return run_event(spec.event, vehicle, quick=spec.quick)
+
+
+def _lap(spec: AnalysisSpec, vehicle) -> Outcome:
+    from fsae_mbs.lapsim import run_lap
+    from fsae_mbs.track import load_track
+
+    return run_lap(vehicle, load_track(spec.track, step_m=spec.step_m))
+
+
+def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
+    from fsae_mbs.errors import require_extra
+
+    require_extra("casadi", "ocp")
+    from fsae_mbs.ocp import OcpSettings, run_ocp
+    from fsae_mbs.track import load_track
+
+    settings = OcpSettings(
+        step_m=spec.step_m, scheme=spec.scheme, max_iterations=spec.max_iterations
+    )
+    return run_ocp(vehicle, load_track(spec.track, step_m=spec.step_m), settings=settings)
+
+
+def _function(spec: AnalysisSpec, vehicle) -> Outcome:
+    module_name, _, name = spec.function.rpartition(":")
+    function = getattr(_module(module_name), name)
+    outcome = function(vehicle, **spec.options)
+    if not isinstance(outcome, Outcome):
+        raise TypeError(f"{spec.function} returned {type(outcome).__name__}, not an Outcome")
+    return outcome
+
+
+def _module(name: str):
+    """The module ``name``, or the Python file at that path."""
+    if not name.endswith(".py"):
+        return importlib.import_module(name)
+    module_spec = importlib.util.spec_from_file_location(Path(name).stem, name)
+    module = importlib.util.module_from_spec(module_spec)
+    module_spec.loader.exec_module(module)
+    return module
