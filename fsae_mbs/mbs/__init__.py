@@ -22,6 +22,7 @@ _EXPORTS = {
     "Model": "fsae_mbs.mbs.builder",
     "arb_coupling_rate": "fsae_mbs.mbs.builder",
     "solve_static": "fsae_mbs.mbs.static",
+    "run_static": "fsae_mbs.mbs.static",
     "spring_preloads": "fsae_mbs.mbs.static",
     "StaticEquilibrium": "fsae_mbs.mbs.static",
     "Simulation": "fsae_mbs.mbs.simulation",

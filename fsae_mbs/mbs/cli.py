@@ -25,18 +25,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    import json
+    import sys
 
     from fsae_mbs.io.vehicle_toml import load_vehicle
-    from fsae_mbs.mbs.static import solve_static
+    from fsae_mbs.mbs.static import run_static
+    from fsae_mbs.result import json_text
 
     vehicle = load_vehicle(args.vehicle_dir, setup=args.setup)
-    report = solve_static(vehicle, speed_m_per_s=args.speed).to_dict()
+    outcome = run_static(vehicle, speed_m_per_s=args.speed)
     if args.json:
-        print(json.dumps(report, indent=2))
+        print(json_text(outcome.to_json()), end="")
+    elif outcome.passed:
+        print(format_table(outcome.summary, vehicle.name, vehicle.setup.name))
     else:
-        print(format_table(report, vehicle.name, vehicle.setup.name))
-    return 0
+        print(f"fsae-mbs static: {outcome.reason}", file=sys.stderr)
+    return 0 if outcome.passed else 1
 
 
 def format_table(report: dict, vehicle_name: str = "", setup_name: str = "") -> str:

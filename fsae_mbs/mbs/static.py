@@ -34,6 +34,7 @@ from fsae_mbs.mbs._exudyn import exu
 from fsae_mbs.mbs.builder import Model, build_model
 from fsae_mbs.mbs.road import FlatRoad, Road
 from fsae_mbs.mbs.runtime import CODES, ModelRuntime
+from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import G
 
 #: Fixed-point iterations stop when no coordinate moves more than this (m or rad).
@@ -226,3 +227,25 @@ def _report(model: Model, runtime: ModelRuntime, iterations: int, time_s: float)
         fixed_point_iterations=iterations,
         channels=channels,
     )
+
+
+def run_static(vehicle, *, speed_m_per_s: float = 0.0) -> Outcome:
+    """The static solve as an :class:`~fsae_mbs.result.Outcome` (``fsae-mbs static``).
+
+    Passed when an equilibrium is found; error, with the assembly error's words as the
+    reason, when the suspension cannot assemble or no equilibrium is found. The summary is
+    :meth:`StaticEquilibrium.to_dict` with the car, set-up, airspeed and road beside it.
+    """
+    summary = {
+        "vehicle": vehicle.name,
+        "setup": vehicle.setup.name,
+        "speed_m_per_s": speed_m_per_s,
+        "road_friction": vehicle.road_friction,
+    }
+    try:
+        equilibrium = solve_static(vehicle, speed_m_per_s=speed_m_per_s)
+    except AssemblyError as error:
+        return Outcome.for_vehicle("static", vehicle, Status.ERROR, str(error), summary=summary)
+    summary.update(equilibrium.to_dict())
+    reason = f"equilibrium found, loads sum to {equilibrium.total_fz_n:.1f} N"
+    return Outcome.for_vehicle("static", vehicle, Status.PASSED, reason, summary=summary)

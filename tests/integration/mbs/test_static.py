@@ -87,6 +87,22 @@ def test_cli_static_json(capsys):
     assert set(report["axles"]) == {"front", "rear"}
     assert report["total_fz_n"] == pytest.approx(275.0 * G, rel=1e-3)
     assert math.isfinite(report["axles"]["front"]["ride_height_mm"])
+    assert report["status"] == "passed" and report["road_friction"] == 0.75  # vehicle.toml
     assert main(["static", str(REFERENCE_CAR)]) == 0
     table = capsys.readouterr().out
     assert "ride height front" in table and "fl" in table
+
+
+def test_static_outcome_reports_an_unassemblable_car_as_an_error(reference_vehicle):
+    """A static camber of -69 deg is beyond any shim the linkage takes (as test_bad_input):
+    the outcome is an error with the assembly error's words, not an exception."""
+    import dataclasses
+
+    from fsae_mbs.mbs.static import run_static
+    from fsae_mbs.result import Status
+
+    setup = reference_vehicle.setup
+    bad = setup.replace(front=dataclasses.replace(setup.front, static_camber_rad=-1.2))
+    outcome = run_static(reference_vehicle.with_setup(bad))
+    assert outcome.status is Status.ERROR
+    assert "alignment" in outcome.reason or "assemble" in outcome.reason
