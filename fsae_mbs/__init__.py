@@ -33,6 +33,7 @@ _LAZY = {
     "Simulation": "fsae_mbs.mbs",
     "SimulationSettings": "fsae_mbs.mbs",
     "solve_static": "fsae_mbs.mbs",
+    "run_static": "fsae_mbs.mbs",
     "Result": "fsae_mbs.result",
     "Outcome": "fsae_mbs.result",
     "Status": "fsae_mbs.result",
