@@ -224,3 +224,98 @@ def steady_mean(time_s: np.ndarray, signal: np.ndarray, end_time_s: float, windo
 def steady_spread(time_s: np.ndarray, signal: np.ndarray, end_time_s: float, window_s: float):
     """Peak-to-peak of ``signal`` over the ``window_s`` before ``end_time_s``."""
     return float(np.ptp(np.asarray(signal)[_window(time_s, end_time_s, window_s)]))
+
+
+# -- transient manoeuvres ------------------------------------------------------------------
+
+
+def step_response(time_s, signal, reference_time_s: float, steady_window_s: float,
+                  min_steady: float = 1e-9) -> dict:  # fmt: skip
+    """Step-response figures of ``signal`` after a steering step (ISO 7401 definitions).
+
+    The steady value is the mean over the last ``steady_window_s`` of the record; the
+    response time is from ``reference_time_s`` (the steering input at half its step) to
+    the first time the signal reaches 90 % of the steady value; the peak is the extreme in
+    the steady value's direction before the steady window, its response time measured from
+    the same reference; the overshoot O = (peak - steady) / steady (0 for a response that
+    never passes its steady value).
+
+    Returns
+    -------
+    dict
+        ``steady``, ``peak``, ``response_time_s``, ``peak_response_time_s`` (None without an
+        overshoot), ``overshoot``; all None but ``steady`` when ``|steady| < min_steady``
+        (no direction to measure against).
+    """
+    time_s, signal = np.asarray(time_s, float), np.asarray(signal, float)
+    steady = steady_mean(time_s, signal, float(time_s[-1]), steady_window_s)
+    figures = dict(steady=steady, peak=None, response_time_s=None, peak_response_time_s=None,
+                   overshoot=None)  # fmt: skip
+    if abs(steady) < min_steady:
+        return figures
+    sign = 1.0 if steady > 0.0 else -1.0
+    after = time_s >= reference_time_s
+    rising = first_time_over(time_s[after], sign * signal[after], 0.9 * abs(steady))
+    figures["response_time_s"] = None if rising is None else rising - reference_time_s
+    before_steady = after & (time_s < time_s[-1] - steady_window_s)
+    if not before_steady.any():
+        before_steady = after
+    index = int(np.argmax(sign * signal[before_steady]))
+    peak = float(signal[before_steady][index])
+    if sign * (peak - steady) <= 0.0:
+        figures.update(peak=steady, overshoot=0.0)
+        return figures
+    figures.update(
+        peak=peak,
+        peak_response_time_s=float(time_s[before_steady][index] - reference_time_s),
+        overshoot=(peak - steady) / steady,
+    )
+    return figures
+
+
+def rms(values) -> float:
+    """Root mean square of ``values`` (0 for none)."""
+    values = np.asarray(values, float)
+    return float(np.sqrt(np.mean(values**2))) if values.size else 0.0
+
+
+def rate_of(time_s, signal) -> np.ndarray:
+    """Time derivative of ``signal`` by central differences, per s."""
+    return np.gradient(np.asarray(signal, float), np.asarray(time_s, float))
+
+
+def value_at(time_s, signal, at_s: float) -> float:
+    """``signal`` at ``at_s`` (linear interpolation; held beyond the record)."""
+    return float(np.interp(at_s, time_s, signal))
+
+
+def arc_deviation_m(trace: Mapping[str, np.ndarray], start_s: float, end_s: float) -> float:
+    """Lateral deviation at ``end_s`` from the path the car was on at ``start_s``.
+
+    The reference path is the arc continued from the car's position and course at
+    ``start_s`` (course = yaw + side-slip) with that moment's path curvature
+    a_y / v^2, over the distance the car actually travelled. Positive: the car ends to the
+    left of the continued arc (inside a left bend: it tucks in), m. ``trace``: the
+    driver's trace (``time_s``, ``x_m``, ``y_m``, ``yaw_rad``, ``side_slip_rad``,
+    ``speed_m_per_s``, ``ay_m_per_s2``, ``distance_m``).
+    """
+    t = trace["time_s"]
+
+    def at(key: str, time: float) -> float:
+        return value_at(t, trace[key], time)
+
+    speed = max(at("speed_m_per_s", start_s), 0.1)
+    curvature = at("ay_m_per_s2", start_s) / speed**2
+    course = at("yaw_rad", start_s) + at("side_slip_rad", start_s)
+    travelled = at("distance_m", end_s) - at("distance_m", start_s)
+    x0, y0 = at("x_m", start_s), at("y_m", start_s)
+    if abs(curvature) < 1e-9:
+        x_ref = x0 + travelled * math.cos(course)
+        y_ref = y0 + travelled * math.sin(course)
+        heading = course
+    else:
+        heading = course + curvature * travelled
+        x_ref = x0 + (math.sin(heading) - math.sin(course)) / curvature
+        y_ref = y0 - (math.cos(heading) - math.cos(course)) / curvature
+    dx, dy = at("x_m", end_s) - x_ref, at("y_m", end_s) - y_ref
+    return float(math.cos(heading) * dy - math.sin(heading) * dx)
