@@ -235,17 +235,19 @@ def step_response(time_s, signal, reference_time_s: float, steady_window_s: floa
 
     The steady value is the mean over the last ``steady_window_s`` of the record; the
     response time is from ``reference_time_s`` (the steering input at half its step) to
-    the first time the signal reaches 90 % of the steady value; the peak is the extreme in
-    the steady value's direction before the steady window, its response time measured from
-    the same reference; the overshoot O = (peak - steady) / steady (0 for a response that
-    never passes its steady value).
+    the first time the signal reaches 90 % of the steady value; the peak is the first
+    local maximum (in the steady value's direction) after that, before the steady window,
+    its response time measured from the same reference; the overshoot
+    O = (peak - steady) / steady (negative when the first peak stays below a value the
+    response creeps up to). A response without a peak before the steady window has its
+    largest value there as the peak.
 
     Returns
     -------
     dict
-        ``steady``, ``peak``, ``response_time_s``, ``peak_response_time_s`` (None without an
-        overshoot), ``overshoot``; all None but ``steady`` when ``|steady| < min_steady``
-        (no direction to measure against).
+        ``steady``, ``peak``, ``response_time_s``, ``peak_response_time_s``,
+        ``overshoot``; all None but ``steady`` when ``|steady| < min_steady`` (no
+        direction to measure against) or the response never reaches 90 %.
     """
     time_s, signal = np.asarray(time_s, float), np.asarray(signal, float)
     steady = steady_mean(time_s, signal, float(time_s[-1]), steady_window_s)
@@ -256,18 +258,19 @@ def step_response(time_s, signal, reference_time_s: float, steady_window_s: floa
     sign = 1.0 if steady > 0.0 else -1.0
     after = time_s >= reference_time_s
     rising = first_time_over(time_s[after], sign * signal[after], 0.9 * abs(steady))
-    figures["response_time_s"] = None if rising is None else rising - reference_time_s
-    before_steady = after & (time_s < time_s[-1] - steady_window_s)
-    if not before_steady.any():
-        before_steady = after
-    index = int(np.argmax(sign * signal[before_steady]))
-    peak = float(signal[before_steady][index])
-    if sign * (peak - steady) <= 0.0:
-        figures.update(peak=steady, overshoot=0.0)
+    if rising is None:
         return figures
+    figures["response_time_s"] = rising - reference_time_s
+    window = (time_s >= rising) & (time_s < time_s[-1] - steady_window_s)
+    if window.sum() < 2:
+        window = time_s >= rising
+    times, values = time_s[window], sign * signal[window]
+    turns = np.nonzero(values[:-1] >= values[1:])[0]
+    index = int(turns[0]) if turns.size else int(np.argmax(values))
+    peak = sign * float(values[index])
     figures.update(
         peak=peak,
-        peak_response_time_s=float(time_s[before_steady][index] - reference_time_s),
+        peak_response_time_s=float(times[index] - reference_time_s),
         overshoot=(peak - steady) / steady,
     )
     return figures
