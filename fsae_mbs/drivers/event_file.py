@@ -42,13 +42,27 @@ ABORTS = {
     "signal": (SignalAbort, ("signal", "test", "value", "why", "hold_s")),
 }
 TEXT_ABORT_FIELDS = ("signal", "test", "why")
+#: Top-level keys that say how to run and analyse the event (not part of the Event).
+RUN_OPTIONS = ("analysis", "end_time_s")
+
+
+def run_options(path: str | FilePath) -> dict:
+    """The file's run options: ``analysis`` (a registered event whose analysis reads the
+    run, or ``"generic"``, the default) and ``end_time_s`` (how long the model may run, s;
+    None: the sum of the mini-events' maximum durations)."""
+    data = Table.read(FilePath(path))
+    end = data.number("end_time_s", default=None) if "end_time_s" in data else None
+    if end is not None and not end > 0.0:
+        data.fail("end_time_s", "must be positive")
+    return {"analysis": data.string("analysis", default="generic"), "end_time_s": end}
 
 
 def load_event(path: str | FilePath, vehicle=None) -> Event:
     """Read an event file.
 
     The file holds ``name``, optional ``description``, ``initial_speed_kph``,
-    ``initial_gear``, a ``[road]`` table (``kind``, ``friction_scale``), an optional
+    ``initial_gear``, a ``[road]`` table (``kind``, ``friction_scale`` and, for a tilt or
+    kerb road, ``parameters = {...}`` with that road's fields), an optional
     ``[path]`` (``segments = [{straight_m = 50}, {arc_radius_m = -9.125, arc_angle_deg =
     360}]`` or ``file = "line.csv"`` with ``x_m,y_m`` columns), ``[[aborts]]`` (``kind`` =
     spin, left_path, wheel_lift or signal, with that abort's fields) and
@@ -56,6 +70,7 @@ def load_event(path: str | FilePath, vehicle=None) -> Event:
     group}]``, ``max_duration_s``, and per channel (``steering_wheel_deg``, ``throttle``,
     ``brake``, ``clutch``, ``gear``) a control table ``{kind = "constant" | "step" |
     "ramp" | "machine", ...}`` with the fields of that control; omitted channels hold.
+    The run options ``analysis`` and ``end_time_s`` are read by :func:`run_options`.
 
     Parameters
     ----------
@@ -66,7 +81,7 @@ def load_event(path: str | FilePath, vehicle=None) -> Event:
     file = FilePath(path)
     data = Table.read(file, reference=_VehicleReference(vehicle))
     data.known("schema_version", "name", "description", "initial_speed_kph", "initial_gear",
-               "road", "path", "aborts", "mini_events")  # fmt: skip
+               "road", "path", "aborts", "mini_events", *RUN_OPTIONS)  # fmt: skip
     if data.integer("schema_version", default=1) != 1:
         data.fail("schema_version", "only schema_version = 1 is understood")
     minis = data.tables("mini_events", default=[])
@@ -167,11 +182,13 @@ def _abort(table: Table):
 
 
 def _road(table: Table) -> Road:
-    table.known("kind", "friction_scale")
-    return Road(
-        table.string("kind", default="flat", choices=ROAD_KINDS),
-        table.number("friction_scale", default=1.0),
-    )
+    table.known("kind", "friction_scale", "parameters")
+    kind = table.string("kind", default="flat", choices=ROAD_KINDS)
+    parameters = {}
+    if "parameters" in table:
+        values = table.table("parameters")
+        parameters = {key: values.number(key) for key in values.keys()}
+    return Road(kind, table.number("friction_scale", default=1.0), parameters)
 
 
 def _path(table: Table, folder: FilePath) -> Path:

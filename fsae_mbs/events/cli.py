@@ -1,4 +1,4 @@
-"""``fsae-mbs event NAME VEHICLE_DIR`` and ``fsae-mbs events VEHICLE_DIR``.
+"""``fsae-mbs event NAME_OR_FILE VEHICLE_DIR`` and ``fsae-mbs events VEHICLE_DIR``.
 
 Only argparse and the event registry at module level: the event code (and Exudyn) load
 inside the handlers. The handlers print and save what the events return
@@ -11,25 +11,39 @@ import argparse
 import json
 from pathlib import Path
 
-from fsae_mbs.events.registry import EVENTS, NAMES
+from fsae_mbs.events.registry import EVENTS, FSAE_NAMES, NAMES
+
+EVENT_FILE_HELP = """\
+event files:
+  NAME_OR_FILE ending in .toml is a user's event file (docs/event_files.md): mini-events
+  with a control per channel and end conditions, start speed, road, path, aborts. Copy
+  one of the shipped files in the repository's events/ folder (every test and manoeuvre
+  above as a .toml) and edit it. Its 'analysis' key names what reads the run: "generic"
+  (passed when the event completes; end reason, time, distance, peaks, a plot) or a test
+  above (its own figures; keep the mini-event names of the shipped file)."""
 
 
 def register(subparsers) -> None:
     """Add the ``event`` and ``events`` subcommands."""
-    listing = "\n".join(f"  {entry.name:<14}{entry.title}" for entry in EVENTS)
+    fsae = "\n".join(f"  {e.name:<15}{e.title}" for e in EVENTS if e.suite == "fsae")
+    extra = "\n".join(f"  {e.name:<15}{e.title}" for e in EVENTS if e.suite != "fsae")
     one = subparsers.add_parser(
-        "event", help="run one FSAE test on the full-vehicle model",
+        "event", help="run one FSAE test, manoeuvre or event file on the full-vehicle model",
         formatter_class=argparse.RawDescriptionHelpFormatter,
-        description="Run one FSAE test (docs/procedures.md) on the full-vehicle model;\n"
-        f"writes summary.json, channels and plots under OUT/NAME.\n\ntests:\n{listing}",
+        description="Run one FSAE test or manoeuvre (docs/procedures.md), or a user's event "
+        "file (docs/event_files.md),\non the full-vehicle model; writes summary.json, "
+        f"channels and plots under OUT/NAME.\n\ntests:\n{fsae}\n\nmanoeuvres:\n{extra}",
+        epilog=EVENT_FILE_HELP,
     )  # fmt: skip
-    one.add_argument("name", metavar="NAME", choices=NAMES, help=", ".join(NAMES))
+    one.add_argument("name", metavar="NAME_OR_FILE", type=event_name,
+                     help=f"{', '.join(NAMES)}, or FILE.toml")  # fmt: skip
     common_options(one)
     one.add_argument("--json", action="store_true", help="print the summary as JSON")
     one.set_defaults(handler=run_one)
     every = subparsers.add_parser(
         "events", help="run every FSAE test and print one summary table",
-        description=f"Run the {', '.join(NAMES)} tests, in this order, and print one table.",
+        description=f"Run the {', '.join(FSAE_NAMES)} tests, in this order, and print one "
+        "table.",
     )  # fmt: skip
     common_options(every)
     every.set_defaults(handler=run_every)
@@ -51,6 +65,15 @@ def common_options(parser: argparse.ArgumentParser, default_vehicle=None) -> Non
         "--road-friction", type=float, default=None, metavar="SCALE",
         help="road friction scale of the tyre (default: the vehicle's [road], 0.75 for FSAE)",
     )  # fmt: skip
+
+
+def event_name(text: str) -> str:
+    """A registered event's name or a path ending in ``.toml`` (argparse type)."""
+    if text in NAMES or text.lower().endswith(".toml"):
+        return text
+    raise argparse.ArgumentTypeError(
+        f"'{text}' is neither an event ({', '.join(NAMES)}) nor a .toml event file"
+    )
 
 
 def _vehicle(args):
@@ -75,14 +98,22 @@ def run_one(args) -> int:
 
     vehicle = _vehicle(args)
     progress = Progress()
-    outcome = run_event(args.name, vehicle, quick=args.quick, progress=progress)
+    if args.name.lower().endswith(".toml"):
+        from fsae_mbs.events.user_event import run_file
+
+        outcome = run_file(args.name, vehicle, quick=args.quick, progress=progress,
+                           road_friction=args.road_friction)  # fmt: skip
+        folder_name = Path(args.name).stem
+    else:
+        outcome = run_event(args.name, vehicle, quick=args.quick, progress=progress)
+        folder_name = args.name
     progress.close()
-    written = _save(outcome, Path(args.out) / args.name)
+    written = _save(outcome, Path(args.out) / folder_name)
     if args.json:
         print(json_text(written), end="")
     else:
-        print("\n".join(summary_lines({args.name: outcome})))
-        print(f"\nplots, channels (result.csv) and summary.json in {args.out}/{args.name}/")
+        print("\n".join(summary_lines({outcome.name: outcome})))
+        print(f"\nplots, channels (result.csv) and summary.json in {args.out}/{folder_name}/")
     return 0
 
 

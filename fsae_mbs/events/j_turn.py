@@ -102,8 +102,9 @@ def figures(output, procedure: JTurn) -> dict:
             for item in (f"steady_{unit}", f"peak_{unit}", "response_time_s",
                          "peak_response_time_s", "overshoot")]  # fmt: skip
     values.update(dict.fromkeys(keys))
-    values.update(dict.fromkeys(("tb_factor_s_deg", "yaw_rate_gain_per_s",
-                                 "yaw_rate_steady_spread_deg_per_s", "reference_time_s")))  # fmt: skip
+    extra = ("tb_factor_s_deg", "yaw_rate_gain_per_s", "yaw_rate_steady_spread_deg_per_s",
+             "reference_time_s", "lat_acc_steady_g")  # fmt: skip
+    values.update(dict.fromkeys(extra))
     if turn is None or turn.end_time_s is None:
         return values
     time_s = trace["time_s"]
@@ -122,8 +123,8 @@ def figures(output, procedure: JTurn) -> dict:
     values["yaw_rate_steady_spread_deg_per_s"] = analysis.steady_spread(
         time_s, yaw_deg, float(time_s[-1]), procedure.steady_window_s
     )
-    values["yaw_rate_gain_per_s"] = math.radians(
-        values["yaw_rate_steady_deg_per_s"]) / math.radians(procedure.steering_wheel_deg)  # fmt: skip
+    steady_yaw = math.radians(values["yaw_rate_steady_deg_per_s"])
+    values["yaw_rate_gain_per_s"] = steady_yaw / math.radians(procedure.steering_wheel_deg)
     peak_time = values["yaw_rate_peak_response_time_s"]
     slip = values["side_slip_steady_deg"]
     values["tb_factor_s_deg"] = None if peak_time is None else peak_time * abs(slip)

@@ -17,7 +17,16 @@ from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.drivers import HOLD, Constant, EndCondition, Event, Machine, MiniEvent, Road, SpinAbort
+from fsae_mbs.drivers import (
+    HOLD,
+    Constant,
+    EndCondition,
+    Event,
+    Machine,
+    MiniEvent,
+    Road,
+    SpinAbort,
+)
 from fsae_mbs.events import analysis, bend, common
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.procedure import road_friction
@@ -118,8 +127,13 @@ def run(
     """Kerb strike in a steady bend: vertical loads, wheel lift, yaw disturbance."""
     procedure = common.chosen(procedure, KerbStrike, quick, vehicle)
     progress(f"kerb strike: {procedure.kerb_height_m * 1e3:g} mm on R = {procedure.radius_m:g} m")
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend,
-                          output_interval_s=OUTPUT_INTERVAL_S)
+    output = common.drive(
+        vehicle,
+        procedure.event(vehicle),
+        procedure.end_time_s,
+        backend,
+        output_interval_s=OUTPUT_INTERVAL_S,
+    )
     summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
     verdict = common.run_verdict(output)
     summary.update(figures(output, procedure))

@@ -190,7 +190,7 @@ def write_plots(outcome: Outcome, folder: Path, procedure: LaneChange) -> list[P
         return []
     figure, (axis,) = plots.new_figure(1, height=3.0)
     width = outcome.summary["car_width_m"]
-    for name, start, end, rule in procedure.sections():
+    for _, start, end, rule in procedure.sections():
         if rule is None:
             continue
         half = 0.5 * (rule[0] * width + rule[1])

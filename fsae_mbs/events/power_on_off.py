@@ -50,8 +50,10 @@ class PowerOnOff:
     gear: int | None = None  #: None: the lowest gear with margin below the shift speed
 
     def quick(self) -> PowerOnOff:
-        return dataclasses.replace(self, straight_m=5.0, steady_window_s=0.5, min_settle_s=1.5,
-                                   power_on_s=1.5, power_off_s=1.5, power_on_again_s=1.0)  # fmt: skip
+        return dataclasses.replace(
+            self, straight_m=5.0, steady_window_s=0.5, min_settle_s=1.5, power_on_s=1.5,
+            power_off_s=1.5, power_on_again_s=1.0,
+        )  # fmt: skip
 
     @property
     def speed_m_per_s(self) -> float:
@@ -67,8 +69,13 @@ class PowerOnOff:
         held = dict(steering=HOLD, brake=Constant(0.0), clutch=Constant(0.0), gear=HOLD)
         durations = (self.power_on_s, self.power_off_s, self.power_on_again_s)
         changes = [
-            MiniEvent(name, (time_over(duration),), throttle=Step(target, self.throttle_step_s),
-                      max_duration_s=duration + 1.0, **held)  # fmt: skip
+            MiniEvent(
+                name,
+                (time_over(duration),),
+                throttle=Step(target, self.throttle_step_s),
+                max_duration_s=duration + 1.0,
+                **held,
+            )  # fmt: skip
             for (name, _, target), duration in zip(PHASES, durations, strict=True)
         ]
         return Event(

@@ -4,7 +4,9 @@ Each entry names an event module of this package, which holds the event's proced
 (a frozen dataclass), ``run(vehicle, procedure=None, *, quick, backend, progress, ...)
 -> Outcome``, ``key_figures(summary) -> str`` for the events table and its plot writer.
 An entry's ``inputs`` say which figures of an earlier event it takes (the Ackermann test
-gives tau_s to the step-steer series). Adding an event is one new module and one entry.
+gives tau_s to the step-steer series). An entry's ``suite`` says whether it is an FSAE test
+(``fsae-mbs events`` runs those) or one of the extra manoeuvres (run one by one, and by
+studies as objectives). Adding an event is one new module and one entry.
 
 Cheap to import (the CLI's choices and help come from here): an event's module loads when
 the event runs.
@@ -32,12 +34,13 @@ class Input:
 
 @dataclass(frozen=True)
 class EventEntry:
-    """One event: its CLI name, its module, a one-line description and its inputs."""
+    """One event: its CLI name, its module, a one-line description, its inputs and suite."""
 
     name: str
     module: str
     title: str
     inputs: tuple[Input, ...] = ()
+    suite: str = "fsae"  #: "fsae" (run by ``run_all``) or "manoeuvre"
 
     def load(self) -> ModuleType:
         """The event's module (imported on first use)."""
@@ -54,9 +57,23 @@ EVENTS = (
         "step-steer", "fsae_mbs.events.step_steer", "understeer gradient K_us at 50 km/h",
         inputs=(Input("tau_s", "ackermann", "tau_s"),),
     ),
+    EventEntry("lane-change", "fsae_mbs.events.lane_change",
+               "double lane change: peak yaw rate, side-slip, offset", suite="manoeuvre"),
+    EventEntry("j-turn", "fsae_mbs.events.j_turn",
+               "step steer: response times, overshoots, TB factor", suite="manoeuvre"),
+    EventEntry("power-on-off", "fsae_mbs.events.power_on_off",
+               "throttle on/off in a bend: yaw and path change", suite="manoeuvre"),
+    EventEntry("brake-in-turn", "fsae_mbs.events.brake_in_turn",
+               "braking in a bend: yaw change, rear wheel loads", suite="manoeuvre"),
+    EventEntry("kerb-strike", "fsae_mbs.events.kerb_strike",
+               "50 mm kerb in a bend: wheel loads, lift, yaw", suite="manoeuvre"),
 )  # fmt: skip
-#: The events' names in run order (the CLI's choices).
+#: Every event's name in registry order (the CLI's choices).
 NAMES = tuple(entry.name for entry in EVENTS)
+#: The FSAE tests, in the order ``run_all`` runs them.
+FSAE_NAMES = tuple(entry.name for entry in EVENTS if entry.suite == "fsae")
+#: The extra manoeuvres (docs/procedures.md, Extra manoeuvres).
+MANOEUVRE_NAMES = tuple(entry.name for entry in EVENTS if entry.suite == "manoeuvre")
 
 
 def entry(name: str) -> EventEntry:
@@ -88,7 +105,8 @@ def run_all(
     progress: Callable[[str], None] | None = None,
     on_outcome: Callable[[str, object], None] | None = None,
 ) -> dict:
-    """Every event in registry order, each given its inputs from the earlier ones.
+    """Every FSAE test (:data:`FSAE_NAMES`) in registry order, each given its inputs from
+    the earlier ones.
 
     Parameters
     ----------
@@ -108,17 +126,18 @@ def run_all(
 
     progress = progress or _quiet
     outcomes: dict = {}
-    for number, event in enumerate(EVENTS, 1):
+    events = [event for event in EVENTS if event.suite == "fsae"]
+    for number, event in enumerate(events, 1):
         options = dict(quick=quick, backend=backend, progress=progress)
         for needed in event.inputs:
             if needed.event in outcomes:
                 options[needed.option] = outcomes[needed.event].summary.get(needed.key)
         started = time.perf_counter()
-        progress(f"[{number}/{len(EVENTS)}] {event.name} ...")
+        progress(f"[{number}/{len(events)}] {event.name} ...")
         outcome = event.load().run(vehicle, **options)
         outcomes[event.name] = outcome
         wall = time.perf_counter() - started
-        text = f"[{number}/{len(EVENTS)}] {event.name}: {outcome.status.value} ({wall:.0f} s wall)"
+        text = f"[{number}/{len(events)}] {event.name}: {outcome.status.value} ({wall:.0f} s wall)"
         progress(EventDone(text, outcome.status))
         if on_outcome is not None:
             on_outcome(event.name, outcome)

@@ -27,9 +27,14 @@ def per_item(label: str, values, pattern: str) -> str:
 
 
 def key_figures(name: str, summary: dict) -> str:
-    """The event's key figures for the table ("" for an event the registry does not know)."""
+    """The event's key figures for the table (a user's event file with the generic
+    analysis: its own; "" for an event the registry does not know)."""
     from fsae_mbs.events import registry
 
+    if summary.get("analysis") == "generic":
+        from fsae_mbs.events.user_event import key_figures as generic
+
+        return generic(summary)
     if name not in registry.NAMES:
         return ""
     return registry.entry(name).load().key_figures(summary)

@@ -1,0 +1,158 @@
+"""A user's event file run as an event (docs/event_files.md): ``fsae-mbs event FILE.toml``.
+
+The file (read by :func:`fsae_mbs.drivers.load_event`) gives the manoeuvre; its
+``analysis`` key says what reads the run:
+
+- ``"generic"`` (the default): passed when the event completed; the summary holds the end
+  reason, the times and distance, the peaks of speed, accelerations, yaw rate, side-slip
+  and steering, the mini-event log and, from the model, the extreme normal forces; one
+  plot of the main channels against time.
+- the name of a registered event (``"brake"``, ``"j-turn"``, ...): that event's own
+  ``run`` with its default procedure (or quick variant) and analysis, the file's event
+  played in place of the event's own. Its analysis finds the phases by mini-event name,
+  so the file keeps the names of the shipped file it was copied from (``events/*.toml``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+
+from fsae_mbs.drivers import Event, load_event
+from fsae_mbs.drivers.event_file import run_options
+from fsae_mbs.errors import InputError
+from fsae_mbs.events import bend, common, registry
+from fsae_mbs.events import channels as ch
+from fsae_mbs.events.backend import FullModelBackend
+from fsae_mbs.result import Outcome
+from fsae_mbs.units import KPH, G
+
+#: Registered events that make several runs (a speed search): no file replaces them.
+SEARCHING = ("skidpad",)
+
+
+def run_file(
+    file: str | Path,
+    vehicle,
+    *,
+    quick: bool = False,
+    backend=None,
+    progress: common.Progress = common.quiet,
+    road_friction: float | None = None,
+) -> Outcome:
+    """Run the event of ``file`` on ``vehicle`` and analyse it as the file says.
+
+    Parameters
+    ----------
+    road_friction : float, optional
+        Replaces the file's ``[road] friction_scale`` (the CLI's ``--road-friction``).
+    quick : bool
+        Only for a registered analysis: its quick variant's numbers (the file's event
+        is played as written).
+    """
+    file = Path(file)
+    event = load_event(file, vehicle)
+    if road_friction is not None:
+        road = dataclasses.replace(event.road, friction_scale=road_friction)
+        event = dataclasses.replace(event, road=road)
+    options = run_options(file)
+    end_time_s = options["end_time_s"] or sum(m.max_duration_s for m in event.mini_events)
+    analysis = options["analysis"]
+    progress(f"{event.name}: from {file.name}, analysis {analysis}")
+    if analysis == "generic":
+        return run_generic(event, vehicle, end_time_s, backend, quick)
+    if analysis in SEARCHING or analysis not in registry.NAMES:
+        known = ", ".join(n for n in registry.NAMES if n not in SEARCHING)
+        raise InputError(f"'{analysis}' is not an analysis (known: generic, {known})",
+                         file=file, key="analysis")  # fmt: skip
+    played = PlayFileEvent(event, backend or FullModelBackend(), options["end_time_s"])
+    outcome = registry.run_event(analysis, vehicle, quick=quick, backend=played,
+                                 progress=progress)  # fmt: skip
+    outcome.summary["event_file"] = str(file)
+    return outcome
+
+
+class PlayFileEvent:
+    """A backend that plays the file's event in place of the one a registered event built
+    (same vehicle and backend; the driver is made afresh for the file's event)."""
+
+    def __init__(self, event: Event, backend, end_time_s: float | None):
+        self.event, self.backend, self.end_time_s = event, backend, end_time_s
+
+    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
+        from fsae_mbs.drivers import MiniEventDriver
+
+        own = MiniEventDriver.for_vehicle(self.event, vehicle)
+        end = self.end_time_s or end_time_s
+        return self.backend(vehicle, self.event, own, end, output_interval_s=output_interval_s)
+
+
+def run_generic(event: Event, vehicle, end_time_s: float, backend, quick: bool) -> Outcome:
+    """Drive ``event``; passed when it completed; the generic summary and plot."""
+    output = common.drive(vehicle, event, end_time_s, backend)
+    road = event.road.friction_scale
+    summary = common.base_summary(event.name, vehicle, quick, [output], road)
+    summary["analysis"] = "generic"
+    summary["description"] = event.description
+    summary.update(generic_figures(output))
+    verdict = common.run_verdict(output)
+    return common.finish(event.name, vehicle, summary, verdict, [output], plots=write_plots)
+
+
+def generic_figures(output) -> dict:
+    """End reason and time, distance, peaks of the motion and inputs, the mini-event log
+    and the extreme normal forces (units in the keys)."""
+    trace = output.trace
+    outcome = output.driver.outcome
+    peak = lambda key, factor=1.0: float(np.max(np.abs(trace[key])) * factor)  # noqa: E731
+    values = {
+        "end_reason": None if outcome is None else outcome.reason,
+        "completed": bool(outcome and outcome.completed),
+        "end_time_s": float(trace["time_s"][-1]),
+        "distance_m": float(trace["distance_m"][-1] - trace["distance_m"][0]),
+        "max_speed_kph": peak("speed_m_per_s") / KPH,
+        "end_speed_kph": float(trace["speed_m_per_s"][-1] / KPH),
+        "max_lat_acc_g": peak("ay_m_per_s2") / G,
+        "max_long_acc_g": float(np.max(trace["ax_m_per_s2"]) / G),
+        "max_deceleration_g": float(-np.min(trace["ax_m_per_s2"]) / G),
+        "max_yaw_rate_deg_per_s": peak("yaw_rate_rad_per_s", 180.0 / np.pi),
+        "max_side_slip_deg": peak("side_slip_rad", 180.0 / np.pi),
+        "max_steering_wheel_deg": peak("steering_wheel_rad", 180.0 / np.pi),
+        "max_path_offset_m": peak("path_offset_m"),
+        "mini_events": [
+            {
+                "name": r.name,
+                "start_time_s": r.start_time_s,
+                "end_time_s": r.end_time_s,
+                "end_reason": r.end_reason,
+            }
+            for r in output.driver.log
+        ],  # fmt: skip
+    }
+    model = output.channels
+    loads = None if not model or ch.TIME not in model else bend.normal_loads(model, model[ch.TIME])
+    for code in ch.CODES:
+        values[f"max_fz_{code}_n"] = None if loads is None else float(np.max(loads[code]))
+        values[f"min_fz_{code}_n"] = None if loads is None else float(np.min(loads[code]))
+    return values
+
+
+def key_figures(summary: dict) -> str:
+    """A user event's line of a table."""
+    from fsae_mbs.events.report import number
+
+    return (
+        f"{number(summary.get('end_time_s'), '{:.2f}')} s, "
+        f"{number(summary.get('distance_m'), '{:.1f}')} m, "
+        f"max a_y {number(summary.get('max_lat_acc_g'), '{:.2f}')} g"
+    )
+
+
+def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
+    """``event.png``: inputs, yaw rate, side-slip, lateral acceleration (and the normal
+    forces where the model gives them) against time, the mini-event starts marked."""
+    log = outcome.summary.get("mini_events") or []
+    marks = [record["start_time_s"] for record in log[1:]]
+    return bend.motion_plot(outcome, folder, "event.png", outcome.name, marks, loads=True)
