@@ -67,7 +67,7 @@ def run_file(
         known = ", ".join(n for n in registry.NAMES if n not in SEARCHING)
         raise InputError(f"'{analysis}' is not an analysis (known: generic, {known})",
                          file=file, key="analysis")  # fmt: skip
-    played = PlayFileEvent(event, backend or FullModelBackend(), options["end_time_s"])
+    played = PlayFileEvent(event, backend or FullModelBackend(), end_time_s)
     outcome = registry.run_event(analysis, vehicle, quick=quick, backend=played,
                                  progress=progress)  # fmt: skip
     outcome.summary["event_file"] = str(file)
@@ -78,15 +78,17 @@ class PlayFileEvent:
     """A backend that plays the file's event in place of the one a registered event built
     (same vehicle and backend; the driver is made afresh for the file's event)."""
 
-    def __init__(self, event: Event, backend, end_time_s: float | None):
+    def __init__(self, event: Event, backend, end_time_s: float):
         self.event, self.backend, self.end_time_s = event, backend, end_time_s
 
     def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
+        """Play the file's event for the file's end time (the registered event's ``event``,
+        ``driver`` and ``end_time_s`` are not used)."""
         from fsae_mbs.drivers import MiniEventDriver
 
         own = MiniEventDriver.for_vehicle(self.event, vehicle)
-        end = self.end_time_s or end_time_s
-        return self.backend(vehicle, self.event, own, end, output_interval_s=output_interval_s)
+        return self.backend(vehicle, self.event, own, self.end_time_s,
+                            output_interval_s=output_interval_s)  # fmt: skip
 
 
 def run_generic(event: Event, vehicle, end_time_s: float, backend, quick: bool) -> Outcome:
