@@ -36,7 +36,8 @@ CHANNEL_KEYS = (("steering", "steering_wheel_deg", math.degrees(1.0)),
 
 
 def number(value: float) -> str:
-    return repr(round(float(value), 9))
+    """Full precision: the file plays exactly as the procedure."""
+    return repr(float(value))
 
 
 def control(item, factor: float) -> str:

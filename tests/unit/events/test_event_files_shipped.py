@@ -4,7 +4,9 @@ analysis it names; the event files of the package's procedures play exactly as t
 procedures' own events (same mini-events, ends, aborts, road, start) - they are copies a
 user edits, so they must not drift."""
 
+import dataclasses
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 
 import pytest
@@ -19,6 +21,20 @@ from fsae_mbs.result import Status
 
 sys.path.insert(0, str(Path(__file__).parents[2]))
 from plant_backend import PlantBackend  # noqa: E402
+
+
+def flat(value) -> list:
+    """Every field of a (nested) dataclass, tuple or mapping, in order: type names and
+    texts as they are, numbers as floats."""
+    if dataclasses.is_dataclass(value):
+        return [type(value).__name__] + [x for f in dataclasses.fields(value)
+                                         for x in flat(getattr(value, f.name))]  # fmt: skip
+    if isinstance(value, tuple | list):
+        return [x for item in value for x in flat(item)]
+    if isinstance(value, Mapping):
+        return [x for key in sorted(value) for x in (key, *flat(value[key]))]
+    return [value if isinstance(value, str | None) else float(value)]
+
 
 SHIPPED = sorted((REPO / "events").glob("*.toml"))
 
@@ -36,10 +52,13 @@ def test_every_event_and_manoeuvre_is_shipped_as_a_file():
 
 @pytest.mark.parametrize("file", SHIPPED, ids=lambda f: f.stem)
 def test_shipped_file_plays_on_the_plant(file, vehicle):
+    # the plant is a bicycle model with simple tyres: near the limit it may spin or leave
+    # the lane (a failed verdict); an error or a mini-event that never ends is the file's
     outcome = run_file(file, vehicle, quick=True, backend=PlantBackend())
     assert outcome.status is not Status.ERROR, outcome.reason
     assert outcome.summary["runs"] == 1
-    assert "completed" in outcome.reason or outcome.passed, outcome.reason
+    assert "did not end within" not in outcome.reason, outcome.reason
+    assert outcome.metrics, "no figures"
 
 
 @pytest.mark.parametrize("file", [f for f in SHIPPED if run_options(f)["analysis"] != "generic"],
@@ -53,9 +72,14 @@ def test_shipped_file_is_the_procedures_event(file, vehicle):
         and value.__module__ == module.__name__
     )  # fmt: skip
     own, from_file = procedure_class().event(vehicle), load_event(file, vehicle)
-    assert from_file.mini_events == own.mini_events
-    assert from_file.aborts == own.aborts
-    assert from_file.road == own.road
+    for part in ("mini_events", "aborts", "road"):
+        copy, original = flat(getattr(from_file, part)), flat(getattr(own, part))
+        assert [x for x in copy if not isinstance(x, float)] == [
+            x for x in original if not isinstance(x, float)
+        ], part
+        # a km/h file value comes back to m/s within a few ulp
+        numbers = [x for x in copy if isinstance(x, float)]
+        assert numbers == pytest.approx([x for x in original if isinstance(x, float)], rel=1e-12)
     assert from_file.initial_speed_m_per_s == pytest.approx(own.initial_speed_m_per_s)
     assert from_file.initial_gear == own.initial_gear
     if own.path is not None:
