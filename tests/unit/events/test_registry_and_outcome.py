@@ -28,16 +28,22 @@ def _subcommand(name: str):
 
 def test_cli_choices_are_the_registry_names_in_run_order():
     (name,) = [a for a in _subcommand("event")._actions if a.dest == "name"]
-    assert tuple(name.choices) == registry.NAMES
-    assert registry.NAMES == ("tilt", "brake", "acceleration", "ackermann", "skidpad",
-                              "step-steer")  # fmt: skip
+    assert name.type("skidpad") == "skidpad" and name.type("my_event.toml") == "my_event.toml"
+    with pytest.raises(Exception, match="step-steer"):
+        name.type("autocross")
+    assert registry.FSAE_NAMES == ("tilt", "brake", "acceleration", "ackermann", "skidpad",
+                                   "step-steer")  # fmt: skip
+    assert registry.MANOEUVRE_NAMES == ("lane-change", "j-turn", "power-on-off",
+                                        "brake-in-turn", "kerb-strike")  # fmt: skip
+    one = _subcommand("event").format_help()
+    assert all(event in one for event in registry.NAMES) and "event_files.md" in one
     every = _subcommand("events").format_help()
-    assert all(event in every for event in registry.NAMES)
+    assert all(event in every for event in registry.FSAE_NAMES)
 
 
 def test_event_help_cites_the_repository_docs_only():
     text = _subcommand("event").format_help()
-    assert set(re.findall(r"[\w./]*\.md", text)) == {"docs/procedures.md"}
+    assert set(re.findall(r"[\w./]*\.md", text)) == {"docs/procedures.md", "docs/event_files.md"}
 
 
 def test_every_entry_names_a_module_with_the_events_parts():

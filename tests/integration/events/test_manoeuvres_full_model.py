@@ -1,0 +1,99 @@
+"""The extra manoeuvres on the full-vehicle model (quick variants): each figure moves the
+way the physics says (docs/procedures.md, Extra manoeuvres).
+
+- power on/off: a stiffer rear anti-roll system (shorter rear rocker lever,
+  docs/fsae_reference.md, Anti-roll bars) unloads the rear more in the bend, so lifting
+  the throttle tucks the car in more: a larger power-off yaw-rate change;
+- braking in a turn: brake torque moved to the rear locks the rears first and the car
+  yaws into the bend; moved to the front, the fronts lock and it ploughs (yaw falls);
+- J-turn: a faster car responds more slowly in yaw (the yaw mode's damping falls with
+  speed) with a higher yaw-rate gain (below the characteristic speed);
+- lane change: a faster pass needs more lateral acceleration, yaw rate and steering rate;
+- kerb strike: a higher kerb gives a larger peak load on the struck (inner, left) wheels,
+  and the struck side's load varies more than the other side's.
+"""
+
+import dataclasses
+
+import pytest
+from support import REFERENCE_CAR
+
+from fsae_mbs import load_vehicle
+from fsae_mbs.events import brake_in_turn, j_turn, kerb_strike, lane_change, power_on_off
+
+mbs = pytest.importorskip("fsae_mbs.mbs")
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    return load_vehicle(REFERENCE_CAR)
+
+
+def with_values(vehicle, **values):
+    dotted = {key.replace("__", "."): value for key, value in values.items()}
+    return vehicle.with_setup(vehicle.setup.with_values(dotted))
+
+
+def test_power_off_yaw_grows_with_rear_roll_stiffness(vehicle):
+    change = {}
+    for lever in (0.035, 0.065):  # m: the shorter lever is the stiffer rear
+        car = with_values(vehicle, rear__arb_rocker_lever_m=lever)
+        outcome = power_on_off.run(car, quick=True)
+        assert outcome.passed, outcome.reason
+        change[lever] = outcome.summary["power_off_yaw_rate_change_deg_per_s"]
+        assert outcome.metrics["side_slip_rate_rms_deg_per_s"] > 0.0
+    assert change[0.035] > change[0.065] + 2.0, change
+
+
+def test_braking_in_a_turn_yaw_follows_the_brake_balance(vehicle):
+    summaries = {}
+    for balance in (0.5, 0.75):
+        outcome = brake_in_turn.run(with_values(vehicle, brake_balance_front=balance), quick=True)
+        assert outcome.passed, outcome.reason
+        summaries[balance] = outcome.summary
+    assert summaries[0.5]["braking_yaw_rate_change_deg_per_s"] > 0.0  # rears lock: yaws in
+    assert summaries[0.75]["braking_yaw_rate_change_deg_per_s"] < 0.0  # fronts lock: ploughs
+    for summary in summaries.values():  # braking and turning left unload the left rear most
+        assert 0.0 <= summary["min_fz_rl_n"] < summary["min_fz_rr_n"]
+
+
+def test_j_turn_yaw_response_slows_and_gain_rises_with_speed(vehicle):
+    figures = {}
+    for speed in (40.0, 70.0):
+        procedure = dataclasses.replace(j_turn.JTurn(), speed_kph=speed)
+        outcome = j_turn.run(vehicle, procedure, quick=True)
+        assert outcome.passed, outcome.reason
+        figures[speed] = outcome.summary
+    slow, fast = figures[40.0], figures[70.0]
+    assert fast["yaw_rate_response_time_s"] > slow["yaw_rate_response_time_s"]
+    assert fast["yaw_rate_gain_per_s"] > slow["yaw_rate_gain_per_s"]
+    # the TB factor is the yaw peak response time times the steady side-slip
+    assert slow["tb_factor_s_deg"] == pytest.approx(
+        slow["yaw_rate_peak_response_time_s"] * abs(slow["side_slip_steady_deg"])
+    )
+
+
+def test_lane_change_is_harder_when_faster(vehicle):
+    figures = {}
+    for speed in (40.0, 50.0):
+        procedure = dataclasses.replace(lane_change.LaneChange(), speed_kph=speed)
+        outcome = lane_change.run(vehicle, procedure, quick=True)
+        assert outcome.passed, outcome.reason
+        figures[speed] = outcome.summary
+    for key in ("max_lat_acc_g", "max_yaw_rate_deg_per_s", "max_steering_wheel_rate_deg_per_s"):
+        assert figures[50.0][key] > figures[40.0][key], key
+
+
+def test_kerb_strike_loads_grow_with_kerb_height(vehicle):
+    figures = {}
+    for height in (0.025, 0.05):
+        procedure = dataclasses.replace(kerb_strike.KerbStrike(), kerb_height_m=height)
+        outcome = kerb_strike.run(vehicle, procedure, quick=True)
+        assert outcome.passed, outcome.reason
+        figures[height] = outcome.summary
+    low, high = figures[0.025], figures[0.05]
+    for code in ("fl", "rl"):
+        assert high[f"max_fz_{code}_n"] > low[f"max_fz_{code}_n"]
+        assert high[f"fz_variation_rms_{code}_n"] > high[f"fz_variation_rms_{code[0]}r_n"]
+    assert high["yaw_rate_disturbance_deg_per_s"] > low["yaw_rate_disturbance_deg_per_s"]
