@@ -40,7 +40,7 @@ def test_unknown_event_name_is_refused_by_the_parser():
         [sys.executable, "-m", "fsae_mbs.cli", "event", "autocross", str(REFERENCE_CAR)],
         capture_output=True, text=True, check=False,
     )  # fmt: skip
-    assert result.returncode == 2 and "invalid choice" in result.stderr
+    assert result.returncode == 2 and "neither an event" in result.stderr  # nor a .toml file
 
 
 def test_event_scripts_offer_quick_and_setup_options():
