@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.double_track import TEMPLATE, load_double_track, template_of
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.io.tables import parse_float, read_csv_rows, read_numeric_columns
 from fsae_mbs.units import MM
@@ -49,8 +50,13 @@ def load_setup(path: str | Path) -> Setup:
     return Setup.from_dict(read_toml(path), source=Path(path))
 
 
-def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> Vehicle:
-    """Read a vehicle folder into a frozen :class:`Vehicle`.
+def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None):
+    """Read a vehicle folder into a frozen :class:`Vehicle` (or a double-track car).
+
+    ``vehicle.toml`` may name its template: ``"multibody"`` (the default: hardpoints, the
+    full multibody car, returned as a :class:`Vehicle`) or ``"double_track"`` (a car
+    without hardpoints for the optimal-control layer, returned as a
+    :class:`~fsae_mbs.io.double_track.DoubleTrackVehicle`; it takes no set-up).
 
     Parameters
     ----------
@@ -68,8 +74,12 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None) -> V
     folder = path.parent if path.is_file() else path
     file = folder / VEHICLE_FILE
     data = Table.read(file)
+    if template_of(data) == TEMPLATE:
+        if setup is not None:
+            raise InputError("a double_track car takes no set-up file", file=file, key="template")
+        return load_double_track(folder, data)
     data.known(
-        "schema_version", "name", "description", "mass", "hardpoints", "front", "rear",
+        "schema_version", "template", "name", "description", "mass", "hardpoints", "front", "rear",
         "dampers", "steering", "brakes", "powertrain", "aero", "tyre", "road",
     )  # fmt: skip
     if data.integer("schema_version") != 1:

@@ -122,6 +122,11 @@ class DoubleTrackCar:
     pressure_front_pa, pressure_rear_pa : float
         Tyre inflation pressures, Pa.
     air_density_kg_per_m3, gravity_m_per_s2 : float
+    min_speed_m_per_s, max_speed_m_per_s : float
+        The speed range the car is solved in (``OcpSettings`` may narrow it), m/s.
+    max_wheel_load_n : float, optional
+        Upper bound of a normal load, N; default 1.5 times the static weight (the FSAE
+        car's tyre range caps it below that).
     """
 
     mass_kg: float
@@ -147,6 +152,9 @@ class DoubleTrackCar:
     pressure_rear_pa: float
     air_density_kg_per_m3: float
     gravity_m_per_s2: float = G
+    min_speed_m_per_s: float = 2.0
+    max_speed_m_per_s: float = 45.0
+    max_wheel_load_n: float | None = None
 
     @classmethod
     def from_vehicle(cls, vehicle, tyre) -> DoubleTrackCar:

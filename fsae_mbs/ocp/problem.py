@@ -31,6 +31,8 @@ Choices, as measured on the FSG track (308 m; ``benchmarks/bench_ocp.py``):
 - Initial guess: the quasi-static lap's speed on the centreline with kinematic steer,
   rigid-body load transfer and slips from the axle forces. (A guess trimmed to steady
   motion at every point was tried and measured worse: it starts IPOPT at the grip limit.)
+  A car given as data (no FSAE vehicle) starts from a point-mass lap of its own
+  friction, power and brakes (:mod:`~fsae_mbs.ocp.guess`).
 - Linear solver MUMPS (SPRAL, the other one bundled, took 2.5 times longer); warm starts
   keep the given primal-dual point with a small barrier parameter
   (:data:`WARM_START_OPTIONS`).
@@ -173,8 +175,9 @@ class OcpSettings:
         longitudinal force command (per kN/m), s m.
     edge_margin_m : float
         Extra clearance from each track edge beyond the car's half width, m.
-    min_speed_m_per_s, max_speed_m_per_s : float
-        Bounds of the longitudinal speed, m/s.
+    min_speed_m_per_s, max_speed_m_per_s : float, optional
+        Bounds of the longitudinal speed, m/s; default the car's
+        (``DoubleTrackCar.min_speed_m_per_s``, ``max_speed_m_per_s``).
     max_slip_ratio : float
         Bound of the axle slip ratios (inside the tyre file's slip range).
     max_slip_angle_rad : float
@@ -201,8 +204,8 @@ class OcpSettings:
     steer_rate_weight: float = 1e-4
     force_rate_weight: float = 1e-5
     edge_margin_m: float = 0.0
-    min_speed_m_per_s: float = 2.0
-    max_speed_m_per_s: float = 45.0
+    min_speed_m_per_s: float | None = None
+    max_speed_m_per_s: float | None = None
     max_slip_ratio: float = 0.3
     max_slip_angle_rad: float = 0.25
     print_level: int = 0
@@ -444,12 +447,14 @@ class MinimumLapTimeProblem:
                 f"the track is narrower than the car ({2 * edge:.2f} m) near s = {where:.1f} m",
                 file=track.source,
             )
-        x_low = np.tile(np.array([0.0, -1.2, settings.min_speed_m_per_s, -8.0, -6.0])[:, None], m)
-        x_high = np.tile(np.array([0.0, 1.2, settings.max_speed_m_per_s, 8.0, 6.0])[:, None], m)
+        v_low, v_high = self.speed_range_m_per_s
+        x_low = np.tile(np.array([0.0, -1.2, v_low, -8.0, -6.0])[:, None], m)
+        x_high = np.tile(np.array([0.0, 1.2, v_high, 8.0, 6.0])[:, None], m)
         x_low[0], x_high[0] = -right, left
         tyre_range = self.tyre.ranges
         fz_low = max(tyre_range["fz"][0], 20.0)
-        fz_high = min(tyre_range["fz"][1], 6.0 * car.mass_kg * car.gravity_m_per_s2 / 4.0)
+        wheel_load = car.max_wheel_load_n or 6.0 * car.mass_kg * car.gravity_m_per_s2 / 4.0
+        fz_high = min(tyre_range["fz"][1], wheel_load)
         slip = min(settings.max_slip_ratio, -tyre_range["kappa"][0], tyre_range["kappa"][1])
         u_low = np.array([-car.max_steer_rad, -car.max_brake_force_n, -slip, -slip, *[fz_low] * 4])
         u_high = np.array(
@@ -459,6 +464,15 @@ class MinimumLapTimeProblem:
         self._u_bounds = (
             np.tile((u_low / CONTROL_SCALE)[:, None], m),
             np.tile((u_high / CONTROL_SCALE)[:, None], m),
+        )
+
+    @property
+    def speed_range_m_per_s(self) -> tuple[float, float]:
+        """Bounds of the longitudinal speed: the settings', else the car's, m/s."""
+        low, high = self.settings.min_speed_m_per_s, self.settings.max_speed_m_per_s
+        return (
+            self.car.min_speed_m_per_s if low is None else low,
+            self.car.max_speed_m_per_s if high is None else high,
         )
 
     def _bounds_vector(self, free_indices, fixed_values, start_state):
@@ -499,7 +513,8 @@ class MinimumLapTimeProblem:
             the start values of the free ones; default 0 (the set-up).
         initial_guess : LapResult or OcpResult, optional
             A speed trace to start from; default the quasi-static lap on the centreline
-            (needs the car model's ``vehicle``; a car given as data needs a guess).
+            (a car model without a vehicle: a point-mass lap from its own friction,
+            power and brakes, :func:`fsae_mbs.ocp.guess.point_mass_lap`).
         warm_start : OcpResult, optional
             A previous solution of this problem (primal and dual) to start from.
         start_speed_m_per_s : float, optional
@@ -700,13 +715,11 @@ class MinimumLapTimeProblem:
         return (nx + nu) * m + npar
 
     def _guess_speed(self, initial_guess) -> np.ndarray:
-        if initial_guess is None:
-            if self.car_model.vehicle is None:
-                raise InputError(
-                    f"{self.car_model.name} has no vehicle for a quasi-static lap: give the "
-                    "speed trace to start from",
-                    key="initial_guess",
-                )
+        if initial_guess is None and self.car_model.vehicle is None:
+            from fsae_mbs.ocp.guess import point_mass_lap
+
+            initial_guess = point_mass_lap(self, self.grid.s_m)
+        elif initial_guess is None:
             initial_guess = quasi_static_lap(self.car_model.vehicle, self.track)
         s = np.asarray(initial_guess.s_m, dtype=float)
         v = np.asarray(initial_guess.speed_m_per_s, dtype=float)
