@@ -127,6 +127,10 @@ class DoubleTrackCar:
     max_wheel_load_n : float, optional
         Upper bound of a normal load, N; default 1.5 times the static weight (the FSAE
         car's tyre range caps it below that).
+    axle_geometry : dict, optional
+        ``{"front": AxleGeometry, "rear": AxleGeometry}``: roll centres and camber curves
+        (the FSAE car's, from the kinematics); None for a car without them (static
+        camber, the whole lateral transfer through the springs).
     """
 
     mass_kg: float
@@ -155,12 +159,14 @@ class DoubleTrackCar:
     min_speed_m_per_s: float = 2.0
     max_speed_m_per_s: float = 45.0
     max_wheel_load_n: float | None = None
+    axle_geometry: dict | None = field(default=None, repr=False)
 
     @classmethod
-    def from_vehicle(cls, vehicle, tyre) -> DoubleTrackCar:
+    def from_vehicle(cls, vehicle, tyre, geometry: bool = True) -> DoubleTrackCar:
         """The numbers of an FSAE :class:`~fsae_mbs.vehicle.Vehicle` and its PAC2002 tyre
         (``tyre.width``, ``QSY1``): hardpoints give the wheel radius and the steer limit,
-        the powertrain the drive tables."""
+        the powertrain the drive tables; with ``geometry`` the roll centres and camber
+        curves of the quasi-static lap's suspension summary (:func:`axle_geometry`)."""
         setup = vehicle.setup
         x_cg, _, z_cg = (float(v) for v in vehicle.mass.centre_of_mass_m)
         radius = float(vehicle.rear.hardpoints["wheel_center"].position[2])  # loaded radius
@@ -193,6 +199,7 @@ class DoubleTrackCar:
             pressure_front_pa=setup.front.tyre_pressure_pa,
             pressure_rear_pa=setup.rear.tyre_pressure_pa,
             air_density_kg_per_m3=vehicle.aero.air_density_kg_per_m3,
+            axle_geometry=axle_geometry(vehicle) if geometry else None,
         )
 
     def corner_position(self, code: str) -> tuple[float, float]:
@@ -201,6 +208,98 @@ class DoubleTrackCar:
         x = self.x_front_m if front else self.x_rear_m
         half = self.half_track_front_m if front else self.half_track_rear_m
         return x, half if code[1] == "l" else -half
+
+
+@dataclass(frozen=True)
+class AxleGeometry:
+    """Roll centre and camber curves of one axle (ISO 8855; camber in the car's
+    convention, positive top outboard), as the quasi-static lap uses them.
+
+    Attributes
+    ----------
+    roll_centre_height_m : float
+    track_m : float
+    sprung_share_kg : float
+        The axle's share of the car's mass (static weight split), kg: the geometric
+        transfer is ``sprung_share_kg a_y h_rc / track``.
+    static_axle_load_n : float
+    wheel_rate_n_per_m : float
+        One wheel's spring rate at the wheel: travel = load change / (2 rate).
+    bump_camber : tuple of float
+        Polynomial (highest power first) of a wheel's camber change against its travel
+        (m, + bump), rad.
+    roll_camber_left : tuple of float
+        Polynomial of the left wheel's camber change against body roll (rad, + right side
+        down), rad; the right wheel's is the same at minus the roll.
+    """
+
+    roll_centre_height_m: float
+    track_m: float
+    sprung_share_kg: float
+    static_axle_load_n: float
+    wheel_rate_n_per_m: float
+    bump_camber: tuple
+    roll_camber_left: tuple
+
+    def geometric_transfer_n(self, lateral_acceleration):
+        """Load moved to the outer (right for a_y > 0) wheel through the roll centre, N."""
+        return self.sprung_share_kg * lateral_acceleration * self.roll_centre_height_m / self.track_m
+
+    def camber_change(self, side: str, axle_load_n, roll_rad):
+        """Camber change of the wheel on ``side`` (car convention), rad."""
+        travel = (axle_load_n - self.static_axle_load_n) / (2.0 * self.wheel_rate_n_per_m)
+        mirror = 1.0 if side == "left" else -1.0
+        return _horner(self.bump_camber, travel) + _horner(self.roll_camber_left, mirror * roll_rad)
+
+
+CAMBER_FIT_DEGREE = 3  #: degree of the polynomials through the kinematic camber curves
+
+
+def _horner(coefficients, x):
+    value = 0.0
+    for c in coefficients:
+        value = value * x + float(c)
+    return value
+
+
+def axle_geometry(vehicle, summary=None) -> dict:
+    """:class:`AxleGeometry` of both axles from the quasi-static lap's suspension summary
+    (:class:`~fsae_mbs.lapsim.suspension.SuspensionSummary`: one physics in both layers)."""
+    from fsae_mbs.lapsim.suspension import SuspensionSummary
+
+    summary = summary or SuspensionSummary.from_vehicle(vehicle)
+    x_cg = float(vehicle.mass.centre_of_mass_m[0])
+    wheelbase = vehicle.front.axle_x_m - vehicle.rear.axle_x_m
+    mass = vehicle.mass.total_mass_kg
+    shares = {
+        "front": (x_cg - vehicle.rear.axle_x_m) / wheelbase,
+        "rear": (vehicle.front.axle_x_m - x_cg) / wheelbase,
+    }
+    out = {}
+    for axle in AXLES:
+        axle_summary = summary.axle(axle)
+        out[axle] = AxleGeometry(
+            roll_centre_height_m=axle_summary.roll_centre_height_m,
+            track_m=axle_summary.track_m,
+            sprung_share_kg=mass * shares[axle],
+            static_axle_load_n=mass * G * shares[axle],
+            wheel_rate_n_per_m=axle_summary.wheel_rate_n_per_m,
+            bump_camber=tuple(
+                np.polyfit(
+                    axle_summary.bump_travel_m,
+                    axle_summary.bump_camber_change_rad,
+                    CAMBER_FIT_DEGREE,
+                )
+            ),
+            roll_camber_left=tuple(
+                np.polyfit(
+                    axle_summary.roll_angle_rad,
+                    axle_summary.roll_camber_change_left_rad,
+                    CAMBER_FIT_DEGREE,
+                )
+            ),
+        )
+    return out
 
 
 def _corners():
@@ -293,7 +392,9 @@ class CarModel:
         return self.tyre.with_road_friction(self.road_friction)
 
 
-def car_from_vehicle(vehicle, road_friction=None, metamodels=None, aero_map=None) -> CarModel:
+def car_from_vehicle(
+    vehicle, road_friction=None, metamodels=None, aero_map=None, geometry: bool = True
+) -> CarModel:
     """The :class:`CarModel` of an FSAE :class:`~fsae_mbs.vehicle.Vehicle` at its set-up.
 
     Parameters
@@ -306,6 +407,9 @@ def car_from_vehicle(vehicle, road_friction=None, metamodels=None, aero_map=None
         Default fitted here to the kinematics (:func:`fit_metamodels`, a few seconds).
     aero_map : AeroMap, optional
         Default ``<vehicle dir>/aero_map.toml``.
+    geometry : bool
+        Camber with roll and travel and the roll-centre (geometric) load transfer, as in
+        the quasi-static lap (default); False: static camber, all transfer elastic.
     """
     from fsae_mbs.ocp.aero import load_aero_map
 
@@ -314,7 +418,7 @@ def car_from_vehicle(vehicle, road_friction=None, metamodels=None, aero_map=None
     road_tyre = vehicle.tyre.with_road_friction(vehicle.road_friction)
     return CarModel(
         name=vehicle.name,
-        car=DoubleTrackCar.from_vehicle(vehicle, road_tyre),
+        car=DoubleTrackCar.from_vehicle(vehicle, road_tyre, geometry),
         tyre=tyre,
         metamodels=dict(metamodels) if metamodels is not None else fit_metamodels(vehicle),
         aero_map=aero_map or load_aero_map(vehicle),

@@ -40,16 +40,41 @@ CASE_ROWS = {"front": ("h_f", "phi_f"), "rear": ("h_r", "phi_r")}
 LOAD_ODD_TERMS = (1, 2, 6, 8)  # Fl, Fr, Fl*K, Fr*K
 
 
+#: Floor of the normalised slip magnitude in the OCP's tyre forces, -: the tyre's own
+#: floor (1e-6) makes the second derivatives at zero slip about 1e6 (IPOPT then needs
+#: hundreds of iterations on Catalunya); at 1e-3 (a slip angle of about 1e-4 rad) the
+#: forces are the same to 1e-6 of the peak beyond a slip of 0.01 of the peak's.
+SLIP_FLOOR = 1.0e-3
+
+
 @dataclass(frozen=True)
 class SimplePacejkaForces:
     """:class:`~fsae_mbs.ocp.car.TyreForces` of a
     :class:`~fsae_mbs.tyre.simple_pacejka.SimplePacejkaTyre` (no camber, speed or
-    pressure terms: those inputs are ignored)."""
+    pressure terms: those inputs are ignored).
+
+    The tyre's equations (:meth:`SimplePacejkaTyre.forces`) with the slip magnitude
+    floored at :data:`SLIP_FLOOR` instead of the tyre's own ``RHO_FLOOR``.
+    """
 
     tyre: object
 
     def forces(self, fz, kappa, alpha, inclination, speed, pressure):
-        return self.tyre.casadi_forces(fz, kappa, alpha)
+        import math
+
+        import casadi as ca
+
+        from fsae_mbs.tyre.casadi_pac2002 import CASADI
+
+        tyre = self.tyre
+        peak = tyre.peaks(fz, CASADI)
+        kappa_n, alpha_n = kappa / peak.kappa_max, alpha / peak.alpha_max
+        rho = ca.sqrt(kappa_n**2 + alpha_n**2 + SLIP_FLOOR**2)
+        sx = math.pi / (2.0 * math.atan(tyre.shape_x))
+        sy = math.pi / (2.0 * math.atan(tyre.shape_y))
+        mu_x = peak.mu_x * ca.sin(tyre.shape_x * ca.atan(sx * rho))
+        mu_y = peak.mu_y * ca.sin(tyre.shape_y * ca.atan(sy * rho))
+        return mu_x * fz * kappa_n / rho, -mu_y * fz * alpha_n / rho
 
     def with_road_friction(self, factor: float) -> SimplePacejkaForces:
         return SimplePacejkaForces(self.tyre.with_road_friction(factor))

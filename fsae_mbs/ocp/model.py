@@ -44,10 +44,18 @@ above the aero map's minimum, and every tyre's slip angle within ``max_slip_angl
 FSG, whose slip angles stay below 9 deg, but it keeps IPOPT's iterates off the flat far
 side of the curve: 65 iterations instead of 113 without it).
 
+Camber and roll centres (a car model with ``car.axle_geometry``, the FSAE car by
+default): each wheel's camber is the static camber plus the change with its travel
+(``(axle load - static) / (2 wheel rate)``) and with the axle's roll (the meta-model's),
+through the quasi-static lap's kinematic curves; the roll-centre share of each axle's
+lateral transfer, ``m_axle (vx r) h_rc / t`` (the kinematic lateral acceleration ``vx r``,
+the steady-state one), goes through the links: the meta-model's roll sees the rest. Both
+as the quasi-static lap (:mod:`fsae_mbs.lapsim.car`). A car without it (the published F1
+case) keeps its static camber and sends the whole transfer through the meta-model, as in
+the published method.
+
 Not modelled (simplifications of this reduced model): tyre aligning moments in the yaw
-balance; camber change with roll and bump (the static camber only); geometric
-(roll-centre) load transfer as such (the equal-roll constraint distributes the whole
-lateral transfer by the elastic meta-model, as in the published method); wheel lift
+balance; wheel lift
 (normal loads stay >= FZMIN); the limited-slip differential's bias limit (both rear wheels
 at one slip ratio); gear-shift torque cuts; tyre relaxation; track banking and grade.
 """
@@ -105,6 +113,7 @@ CHANNEL_NAMES = (
     *(f"fx_{c}" for c in CORNER_KEYS),
     *(f"fy_{c}" for c in CORNER_KEYS),
     *(f"alpha_{c}" for c in CORNER_KEYS),
+    *(f"inclination_{c}" for c in CORNER_KEYS),
     "ax",
     "ay",
     "speed",
@@ -171,13 +180,19 @@ def _equations(
     m, g, h = car.mass_kg, car.gravity_m_per_s2, car.cg_height_m
     out: dict = {}
 
-    # suspension meta-models: ride heights (change from design) and axle roll
+    # suspension meta-models: ride heights (change from design) and axle roll; with the
+    # axle geometry, the roll-centre share of the lateral transfer (at the kinematic
+    # lateral acceleration vx r) goes through the links, not the springs
     heights, rolls = {}, {}
+    geometry = car.axle_geometry
     for axle, code, dk, dh in (("front", "f", dk_f, dh_f), ("rear", "r", dk_r, dh_r)):
         meta = metamodels[axle]
         k = meta.baseline_stiffness_n_per_m + dk
         left, right = fz[code + "l"], fz[code + "r"]
         heights[axle] = meta.ride_height(left, right, k) - _static_ride_height(car, meta, axle) + dh
+        if geometry is not None:
+            links = geometry[axle].geometric_transfer_n(vx * r)
+            left, right = left + links, right - links
         rolls[axle] = meta.roll(left, right, k)
 
     # aerodynamics: downforce at the axles, drag at the centre of mass
@@ -205,11 +220,20 @@ def _equations(
         u_w = u_c * ca.cos(steer) + v_c * ca.sin(steer)
         v_w = -u_c * ca.sin(steer) + v_c * ca.cos(steer)
         alpha = ca.atan2(v_w, u_w)
+        inclination = car.inclination_rad[code]
+        if geometry is not None:
+            axle = "front" if front else "rear"
+            side = "left" if code[1] == "l" else "right"
+            change = geometry[axle].camber_change(
+                side, fz[code[0] + "l"] + fz[code[0] + "r"], rolls[axle]
+            )
+            inclination = inclination + (change if side == "right" else -change)
+        out[f"inclination_{code}"] = inclination
         fxw, fyw = tyre.forces(
             fz[code],
             kappa_f if front else kappa_r,
             alpha,
-            car.inclination_rad[code],
+            inclination,
             u_w,
             car.pressure_front_pa if front else car.pressure_rear_pa,
         )

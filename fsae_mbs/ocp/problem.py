@@ -90,6 +90,8 @@ PARAMETER_KEYS = (
 FREE_GROUPS = {"ride_height": (0, 1), "spring_rate": (2, 3)}
 
 IPOPT_OPTIMAL = ("Solve_Succeeded",)
+#: Lateral offset a car held on the centreline may take either side, m.
+CENTRELINE_TOLERANCE_M = 0.01
 #: Lateral accelerations (g) of the start points tried by ``steady_state_limit``.
 STEADY_STATE_GUESSES_G = (1.5, 0.8, 2.2)
 
@@ -178,6 +180,9 @@ class OcpSettings:
     min_speed_m_per_s, max_speed_m_per_s : float, optional
         Bounds of the longitudinal speed, m/s; default the car's
         (``DoubleTrackCar.min_speed_m_per_s``, ``max_speed_m_per_s``).
+    centreline : bool
+        Hold the car on the centreline (within :data:`CENTRELINE_TOLERANCE_M`): the same
+        path as the quasi-static lap, for comparing the two models.
     max_slip_ratio : float
         Bound of the axle slip ratios (inside the tyre file's slip range).
     max_slip_angle_rad : float
@@ -206,6 +211,7 @@ class OcpSettings:
     edge_margin_m: float = 0.0
     min_speed_m_per_s: float | None = None
     max_speed_m_per_s: float | None = None
+    centreline: bool = False
     max_slip_ratio: float = 0.3
     max_slip_angle_rad: float = 0.25
     print_level: int = 0
@@ -441,6 +447,8 @@ class MinimumLapTimeProblem:
         edge = car.half_width_m + settings.edge_margin_m
         left = track.interpolate(self.grid.s_m, track.width_left_m) - edge
         right = track.interpolate(self.grid.s_m, track.width_right_m) - edge
+        if settings.centreline:
+            left = right = np.full(m, CENTRELINE_TOLERANCE_M)
         if np.any(left < -right):
             where = float(self.grid.s_m[int(np.argmax(-right - left))])
             raise InputError(
