@@ -243,7 +243,9 @@ class AxleGeometry:
 
     def geometric_transfer_n(self, lateral_acceleration):
         """Load moved to the outer (right for a_y > 0) wheel through the roll centre, N."""
-        return self.sprung_share_kg * lateral_acceleration * self.roll_centre_height_m / self.track_m
+        return (
+            self.sprung_share_kg * lateral_acceleration * self.roll_centre_height_m / self.track_m
+        )
 
     def camber_change(self, side: str, axle_load_n, roll_rad):
         """Camber change of the wheel on ``side`` (car convention), rad."""

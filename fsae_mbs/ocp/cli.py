@@ -38,6 +38,16 @@ def register(subparsers) -> None:
         default="trapezoidal",
         help="collocation scheme (default trapezoidal)",
     )
+    parser.add_argument(
+        "--centreline",
+        action="store_true",
+        help="hold the car on the centreline (the quasi-static lap's path)",
+    )
+    parser.add_argument(
+        "--line-out",
+        metavar="LINE.csv",
+        help="write the optimal racing line as a track CSV (and lap the quasi-static car on it)",
+    )
     parser.set_defaults(handler=_run)
 
 
@@ -47,7 +57,13 @@ def _run(args: argparse.Namespace) -> int:
 
     from fsae_mbs.ocp.command import format_report, run_ocp_command
 
-    report = run_ocp_command(**common_arguments(args), free=args.free, scheme=args.scheme)
+    report = run_ocp_command(
+        **common_arguments(args),
+        free=args.free,
+        scheme=args.scheme,
+        centreline=args.centreline,
+        line_out=args.line_out,
+    )
     print(json.dumps(report, indent=2) if args.json else format_report(report))
     if report["status"] != "passed":
         print(f"fsae-mbs ocp: {report['reason']}", file=sys.stderr)

@@ -32,7 +32,9 @@ SOLVE_KEYS = (
 )
 
 
-def run_ocp(vehicle_or_car, track, free=(), settings=None, initial_guess=None, **car_options):
+def run_ocp(
+    vehicle_or_car, track, free=(), settings=None, initial_guess=None, line_out=None, **car_options
+):
     """Solve the minimum-lap-time problem and return an :class:`~fsae_mbs.result.Outcome`.
 
     Parameters
@@ -45,8 +47,11 @@ def run_ocp(vehicle_or_car, track, free=(), settings=None, initial_guess=None, *
         set-up's own solve is reported as ``baseline`` and the gain against it.
     settings : OcpSettings, optional
     initial_guess : LapResult or OcpResult, optional
-        Default the quasi-static lap on the centreline (a car model without a vehicle
-        needs one).
+        Default the quasi-static lap on the centreline (a car model without a vehicle: a
+        point-mass lap, :func:`fsae_mbs.ocp.guess.point_mass_lap`).
+    line_out : path-like, optional
+        Write the optimal racing line there as a track CSV; with a vehicle, the
+        quasi-static lap on that line is reported (``quasi_static_on_line_lap_time_s``).
 
     Returns
     -------
@@ -91,6 +96,8 @@ def run_ocp(vehicle_or_car, track, free=(), settings=None, initial_guess=None, *
         summary["margin_to_quasi_static_s"] = (
             quasi_static.lap_time_s - result.lap_time_s if result.success else None
         )
+    if line_out is not None and result.success:
+        summary.update(_line_summary(result, problem, car, line_out))
     summary["metamodel_fit"] = {
         axle: meta.fit_errors() for axle, meta in problem.metamodels.items()
     }
@@ -114,8 +121,18 @@ def run_ocp_command(
     step_m=1.0,
     scheme="trapezoidal",
     plot_dir=None,
+    centreline=False,
+    line_out=None,
 ) -> dict:
     """Solve and report (the ``fsae-mbs ocp`` command without the printing).
+
+    Parameters
+    ----------
+    centreline : bool
+        Hold the car on the centreline (``OcpSettings.centreline``).
+    line_out : path-like, optional
+        Write the optimal racing line there as a track CSV (:mod:`fsae_mbs.ocp.line`); for
+        an FSAE car the report then has the quasi-static lap on that line too.
 
     Returns
     -------
@@ -123,20 +140,44 @@ def run_ocp_command(
         The outcome's JSON (:func:`run_ocp`) with ``plots`` written when ``plot_dir``:
         the PNG files; the folder also gets the outcome's ``summary.json``.
     """
+    from fsae_mbs.io.double_track import DoubleTrackVehicle
     from fsae_mbs.io.vehicle_toml import load_vehicle
     from fsae_mbs.ocp.problem import OcpSettings
     from fsae_mbs.track import load_track
 
     groups = parse_free(free)
     require_extra("casadi", "ocp")
-    vehicle = load_vehicle(vehicle_dir, setup=setup_path).on_road(road_friction)
     track = load_track(track_path, step_m=step_m)
-    outcome = run_ocp(vehicle, track, groups, OcpSettings(step_m=step_m, scheme=scheme))
+    vehicle = load_vehicle(vehicle_dir, setup=setup_path)
+    if isinstance(vehicle, DoubleTrackVehicle):
+        from fsae_mbs.ocp.double_track import car_from_double_track
+
+        car = car_from_double_track(vehicle, road_friction=road_friction or 1.0)
+    else:
+        car = vehicle.on_road(road_friction)
+    settings = OcpSettings(step_m=step_m, scheme=scheme, centreline=centreline)
+    outcome = run_ocp(car, track, groups, settings, line_out=line_out)
     report = outcome.to_json()
     if plot_dir is not None:
         files = outcome.save(plot_dir)
         report["plots"] = [str(path) for path in files if path.suffix == ".png"]
     return report
+
+
+def _line_summary(result, problem, car, line_out) -> dict:
+    """Write the racing line; the quasi-static lap on it and its gap to the OCP lap."""
+    from fsae_mbs.ocp.line import write_racing_line
+    from fsae_mbs.track import load_track
+
+    path = write_racing_line(result, problem.track, line_out)
+    out = {"line_out": str(path)}
+    if car.vehicle is not None:
+        from fsae_mbs.lapsim.lap import simulate_lap
+
+        on_line = simulate_lap(car.vehicle, load_track(path)).lap_time_s
+        out["quasi_static_on_line_lap_time_s"] = on_line
+        out["margin_to_quasi_static_on_line_s"] = on_line - result.lap_time_s
+    return out
 
 
 def parse_free(text: str) -> tuple[str, ...]:
@@ -179,6 +220,11 @@ def format_report(report: dict) -> str:
     if "quasi_static_lap_time_s" in report:
         quasi_static = report["quasi_static_lap_time_s"]
         lines.append(f"  quasi-static lap      {quasi_static:.3f} s (centreline)")
+    if "quasi_static_on_line_lap_time_s" in report:
+        on_line = report["quasi_static_on_line_lap_time_s"]
+        lines.append(f"  quasi-static lap      {on_line:.3f} s (on the racing line)")
+    if "line_out" in report:
+        lines.append(f"  racing line written   {report['line_out']}")
     for axle, errors in report["metamodel_fit"].items():
         lines.append(
             f"  meta-model {axle:<6s}     ride height RMS {errors['ride_height_rms_mm']:.2f} "

@@ -899,12 +899,19 @@ def _speed_slope(s, v, track) -> np.ndarray:
 
 
 def as_car_model(vehicle_or_car, **options) -> CarModel:
-    """A :class:`CarModel` as it is, or the one of an FSAE vehicle (``car_from_vehicle``
-    with ``options``: ``metamodels``, ``aero_map``)."""
+    """A :class:`CarModel` as it is, the one of an FSAE vehicle (``car_from_vehicle``
+    with ``options``: ``metamodels``, ``aero_map``, ``geometry``) or of a double-track car
+    given as data (``car_from_double_track``, options ``case``, ``road_friction``)."""
     if isinstance(vehicle_or_car, CarModel):
         if options:
             raise InputError(f"{', '.join(options)}: give them in the CarModel itself")
         return vehicle_or_car
+    from fsae_mbs.io.double_track import DoubleTrackVehicle
+
+    if isinstance(vehicle_or_car, DoubleTrackVehicle):
+        from fsae_mbs.ocp.double_track import car_from_double_track
+
+        return car_from_double_track(vehicle_or_car, **options)
     return car_from_vehicle(vehicle_or_car, **options)
 
 
