@@ -83,14 +83,18 @@ def main() -> int:
         values = ", ".join(
             f"{label} {result.parameters[key] * scale:+.2f}" for label, key, scale in REPORTED
         )
-        on_bound = [
-            key for key in result.free_parameters
-            if min(abs(result.parameters[key] - b) for b in bounds[key]) <= 1e-6 * max(abs(b) for b in bounds[key])
-        ]  # fmt: skip
+        on_bound = [key for key in result.free_parameters if _on_bound(result, key, bounds)]
         print(f"    {name}: {result.lap_time_s:.3f} s, gain {gain:6.1f} ms, "
               f"{result.iterations} it, {result.solve_time_s:.1f} s; {values}; "
               f"on a bound: {', '.join(on_bound) or 'none'}")  # fmt: skip
     return 0
+
+
+def _on_bound(result, key, bounds) -> bool:
+    """True when a free parameter ends within 0.1 % of the span from one of its bounds."""
+    low, high = bounds[key]
+    value = result.parameters[key]
+    return min(value - low, high - value) <= 1e-3 * (high - low)
 
 
 if __name__ == "__main__":
