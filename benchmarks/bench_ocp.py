@@ -5,7 +5,8 @@ itself to CPU 0 and sets the BLAS/OpenMP thread counts to 1 before numpy and Cas
 
 Prints: set-up and solve wall times, IPOPT iterations and status, the optimal lap on the
 1 m grid, the quasi-static lap on the centreline and the margin, the same OCP held on the
-centreline (how much of the margin is the racing line), the freed ride-height and
+centreline (how much of the margin is the racing line), the quasi-static lap on the
+OCP's racing line (issue 15), the freed ride-height and
 spring-rate offsets with the time gained, a warm-started parameter case, the meta-model
 fit errors and the CasADi-vs-numpy tyre error. ``--schemes`` adds the grid and collocation
 study (trapezoidal 0.5/1/2 m, Radau degree 2 and 3 at 1 m); ``--solvers`` adds SPRAL.
@@ -98,6 +99,7 @@ def main() -> int:
         f"({100 * margin / quasi_static.lap_time_s:.1f} %)"
     )
     _centreline_split(vehicle, track, models, quasi_static, baseline)
+    _racing_line_agreement(vehicle, problem, baseline)
     _free_parameters(problem, baseline)
     _study(problem, baseline, quasi_static)
     _fit_errors(models)
@@ -133,6 +135,21 @@ def _centreline_split(vehicle, track, models, quasi_static, baseline):
         f"{quasi_static.lap_time_s - held.lap_time_s:.3f} s, racing line "
         f"{held.lap_time_s - baseline.lap_time_s:.3f} s"
     )
+
+
+def _racing_line_agreement(vehicle, problem, baseline):
+    """The quasi-static lap on the OCP's racing line (issue 15: within 2 % of the OCP)."""
+    import tempfile
+
+    from fsae_mbs.lapsim.lap import simulate_lap
+    from fsae_mbs.ocp.line import write_racing_line
+    from fsae_mbs.track import load_track
+
+    with tempfile.TemporaryDirectory() as folder:
+        line = load_track(write_racing_line(baseline, problem.track, Path(folder) / "line.csv"))
+        on_line = simulate_lap(vehicle, line).lap_time_s
+    gap = 100 * (on_line - baseline.lap_time_s) / on_line
+    print(f"  quasi-static on the OCP line  {on_line:.3f} s ({gap:.1f} % slower than the OCP)")
 
 
 def _free_parameters(problem, baseline):

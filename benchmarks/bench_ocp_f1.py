@@ -56,8 +56,10 @@ def main() -> int:
     total = build + plain.solve_time_s
     verdict = "PASS" if plain.success and total <= TIME_LIMIT_S else "FAIL"
     print(f"Catalunya {track.length_m:.0f} m, {problem.grid.n_points} points, one core")
-    print(f"  plain car: build {build:.2f} s, IPOPT {plain.solve_time_s:.2f} s, "
-          f"{plain.iterations} iterations, {plain.message}  [{verdict}: limit {TIME_LIMIT_S:.0f} s]")  # fmt: skip
+    print(
+        f"  plain car: build {build:.2f} s, IPOPT {plain.solve_time_s:.2f} s, "
+        f"{plain.iterations} iterations, {plain.message}  [{verdict}: {TIME_LIMIT_S:.0f} s]"
+    )
     if args.no_cases:
         return 0 if plain.success else 1
     case = load_heave_spring_case(VEHICLE_DIR)
