@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from fsae_mbs.studies.study_file import Objective, Study
+from fsae_mbs.studies.study_file import Objective, Study, resolve_clicks
 
 _AXLE_ORDER = (
     "tyre_pressure_kpa",
@@ -44,7 +44,7 @@ def case_setup(study: Study, case_row) -> dict:
     for factor in study.factors:
         value = case_row[factor.name]
         values.update(factor.setup_values(value if isinstance(value, str) else float(value)))
-    return study_base(study).with_values(values).to_dict()
+    return study_base(study).with_values(resolve_clicks(values, study.base_setup)).to_dict()
 
 
 def setup_toml(setup: dict, comment: str) -> str:

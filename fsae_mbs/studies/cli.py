@@ -10,7 +10,7 @@ import sys
 
 
 def register(subparsers) -> None:
-    """Add ``fsae-mbs study run | show | plot | check``."""
+    """Add ``fsae-mbs study run | show | plot | optimise | check``."""
     parser = subparsers.add_parser(
         "study",
         help="set-up studies: many cases of one analysis over set-up factors",
@@ -66,6 +66,25 @@ def register(subparsers) -> None:
     plot.add_argument("folder", metavar="DIR")
     plot.set_defaults(handler=_plot)
 
+    optimise = commands.add_parser(
+        "optimise",
+        help="run a sampled study, fit surrogates, find and confirm the Pareto set",
+        description="Optimisation with a global approximation (docs/optimisation.md): run the "
+        "study's sample (resuming a stored one), drop redundant objectives (Spearman), "
+        "cross-validate the surrogates, filter the Pareto set of many surrogate evaluations "
+        "and confirm a few of its designs on the full model; writes DIR/optimise.html.",
+    )
+    optimise.add_argument("study", metavar="STUDY.toml")
+    optimise.add_argument("--out", required=True, metavar="DIR", help="the study folder (store)")
+    optimise.add_argument("--workers", type=int, default=None, metavar="N", help="cases at once")
+    optimise.add_argument("--dask", action="store_true", help="run on a Dask LocalCluster")
+    optimise.add_argument("--scheduler", metavar="tcp://HOST:8786", help="a running Dask cluster")
+    optimise.add_argument("--time-limit", type=float, default=None, metavar="S")
+    optimise.add_argument("--quick", action="store_true", help="the events' quick variants")
+    optimise.add_argument("--no-confirm", action="store_true", help="skip the confirmation runs")
+    optimise.add_argument("--no-progress", action="store_true", help="no progress bar")
+    optimise.set_defaults(handler=_optimise)
+
     check = commands.add_parser("check", help="check a study file and count its cases")
     check.add_argument("study", metavar="STUDY.toml")
     check.set_defaults(handler=_check)
@@ -111,6 +130,56 @@ def _run(args: argparse.Namespace) -> int:
     for path in write_report(args.out):
         print(f"  wrote {path}")
     return 0
+
+
+def _optimise(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from fsae_mbs.errors import require_extra
+    from fsae_mbs.report.optimise_report import write_optimise_report
+    from fsae_mbs.report.study_report import write_report
+    from fsae_mbs.studies.optimise import run_optimisation
+    from fsae_mbs.studies.study_file import load_study
+
+    study = load_study(args.study)
+    if "mlp" in study.optimise.surrogates:
+        require_extra("sklearn", "optimise")
+    if args.quick:
+        study = dataclasses.replace(study, analysis=dataclasses.replace(study.analysis, quick=True))
+    outcome = run_optimisation(
+        study,
+        args.out,
+        _executor(args, study),
+        progress=not args.no_progress,
+        confirm_designs=not args.no_confirm,
+    )
+    for line in optimise_lines(outcome):
+        print(line)
+    write_report(args.out)
+    print(f"  wrote {write_optimise_report(args.out)}")
+    return 0
+
+
+def optimise_lines(outcome) -> list[str]:
+    """The text ``fsae-mbs study optimise`` prints: objectives, errors, Pareto, confirmed."""
+    lines = [f"{outcome.cases} cases; objectives kept: {', '.join(outcome.kept)}"]
+    lines += [f"  dropped {name}: {why}" for name, why in outcome.dropped.items()]
+    lines.append("cross-validated errors (mean relative, normalised std, correlation):")
+    lines += [
+        f"  {e['surrogate']:>9} {e['objective']}: {e['mean_relative_error']:.4f} "
+        f"{e['normalised_std']:.3f} {e['correlation']:.3f}"
+        for e in outcome.cv_errors
+    ]
+    lines.append(
+        f"Pareto set: {outcome.pareto_size} of {outcome.pareto_samples} surrogate evaluations "
+        f"({outcome.evaluation_s:.2f} s + {outcome.filter_s:.2f} s filter)"
+    )
+    if outcome.confirmed:
+        lines.append(
+            f"confirmed on the full model: {len(outcome.confirmed)} designs, "
+            f"{outcome.confirmed_nondominated} non-dominated among them"
+        )
+    return lines
 
 
 def _show(args: argparse.Namespace) -> int:

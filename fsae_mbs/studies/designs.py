@@ -57,14 +57,11 @@ def sobol(study: Study) -> list[Case]:
 
 
 def _scaled(factors: tuple[Factor, ...], unit) -> list[Case]:
-    cases = []
-    for row in unit:
-        case = {}
-        for factor, u in zip(factors, row, strict=True):
-            low, high = factor.bounds
-            case[factor.name] = float(low + u * (high - low))
-        cases.append(case)
-    return cases
+    columns = [factor.from_unit(unit[:, i]) for i, factor in enumerate(factors)]
+    return [
+        {factor.name: float(column[row]) for factor, column in zip(factors, columns, strict=True)}
+        for row in range(len(unit))
+    ]
 
 
 def csv_cases(study: Study) -> list[Case]:

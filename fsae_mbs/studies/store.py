@@ -19,6 +19,7 @@ readers skip the temporary ones. Writing (:class:`StudyStore`) and reading
 
 from __future__ import annotations
 
+import dataclasses
 import datetime
 import json
 import math
@@ -31,7 +32,7 @@ from fsae_mbs.errors import InputError
 from fsae_mbs.result import json_text, to_jsonable
 from fsae_mbs.studies.analyses import AnalysisSpec
 from fsae_mbs.studies.cases import CaseRecord
-from fsae_mbs.studies.study_file import Design, Factor, Objective, Study
+from fsae_mbs.studies.study_file import Design, Factor, Objective, OptimiseSpec, Study
 
 CASES = "cases"
 STUDY_JSON = "study.json"
@@ -240,6 +241,7 @@ def study_to_json(study: Study) -> dict:
             "time_limit_s": study.time_limit_s,
             "retries": study.retries,
             "save_channels": study.save_channels,
+            "optimise": dataclasses.asdict(study.optimise),
         }
     )
 
@@ -274,6 +276,12 @@ def study_from_json(data: dict, source: Path) -> Study:
         time_limit_s=data.get("time_limit_s"),
         retries=int(data.get("retries", 1)),
         save_channels=bool(data.get("save_channels", False)),
+        optimise=OptimiseSpec(
+            **{
+                k: tuple(v) if isinstance(v, list) else v
+                for k, v in data.get("optimise", {}).items()
+            }
+        ),
     )
 
 

@@ -8,6 +8,7 @@ file are relative to the file. See ``docs/studies.md`` for the format.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import tomllib
@@ -32,6 +33,8 @@ OPERATORS = {
 }
 _CONSTRAINT = re.compile(r"^\s*([A-Za-z_][\w.\-]*)\s*(?:(>=|<=|==|>|<)\s*(\S+))?\s*$")
 _RANGE = re.compile(r"^\s*([^:]+):([^:]+):([^:]+)\s*$")
+#: One damper adjuster as a numeric set-up key: ``front.damper_clicks.bump_low`` (0-5).
+CLICK_FIELDS = ("bump_low", "bump_high", "rebound_low", "rebound_high")
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,11 @@ class Factor:
         return all(isinstance(v, int | float) and not isinstance(v, bool) for v in self.levels)
 
     @property
+    def integer(self) -> bool:
+        """True for damper-adjuster factors (``*.damper_clicks.bump_low``): whole clicks."""
+        return all(key.count(".") == 2 for key in self.keys)
+
+    @property
     def bounds(self) -> tuple[float, float]:
         """Lowest and highest level (numeric factors)."""
         return float(min(self.levels)), float(max(self.levels))
@@ -65,6 +73,45 @@ class Factor:
     def setup_values(self, value) -> dict[str, object]:
         """The set-up values of this factor at ``value``: ``{key: value}`` for each key."""
         return {key: value for key in self.keys}
+
+    def from_unit(self, unit):
+        """Factor values of points ``unit`` in [0, 1] (array): linear between the bounds;
+        whole clicks equally likely for an integer factor."""
+        low, high = self.bounds
+        unit = np.asarray(unit, dtype=float)
+        if self.integer:
+            return np.clip(np.floor(low + unit * (high - low + 1.0)), low, high)
+        return low + unit * (high - low)
+
+    def to_unit(self, value):
+        """The inverse of :meth:`from_unit` (click centres for an integer factor)."""
+        low, high = self.bounds
+        value = np.asarray(value, dtype=float)
+        if self.integer:
+            return (value - low + 0.5) / (high - low + 1.0)
+        return (value - low) / (high - low)
+
+
+def resolve_clicks(values: dict[str, object], base_setup: dict) -> dict[str, object]:
+    """Set-up values with the adjuster keys (``front.damper_clicks.bump_low``: a number of
+    clicks, rounded) folded into each axle's ``damper_clicks`` text, the other adjusters
+    kept from the given ``front.damper_clicks`` or the base set-up (file form)."""
+    from fsae_mbs.vehicle.setup import DamperClicks
+
+    adjusters: dict[str, dict[str, int]] = {}
+    out = {}
+    for key, value in values.items():
+        if key.count(".") == 2:
+            axle, _, field = key.split(".")
+            adjusters.setdefault(axle, {})[field] = int(round(float(value)))
+        else:
+            out[key] = value
+    for axle, fields in adjusters.items():
+        clicks = DamperClicks.parse(
+            out.get(f"{axle}.damper_clicks", base_setup[axle]["damper_clicks"])
+        )
+        out[f"{axle}.damper_clicks"] = str(dataclasses.replace(clicks, **fields))
+    return out
 
 
 @dataclass(frozen=True)
@@ -164,6 +211,39 @@ class Design:
     file: Path | None = None
 
 
+SURROGATES = ("mlp", "rbf", "quadratic")
+
+
+@dataclass(frozen=True)
+class OptimiseSpec:
+    """The surrogate stage of an optimisation study (``[optimise]``, see
+    ``docs/optimisation.md``).
+
+    Attributes
+    ----------
+    surrogates : tuple of str
+        Global approximations to train and cross-validate, of :data:`SURROGATES`.
+    folds : int
+        k of the k-fold cross-validation.
+    spearman_limit : float
+        An objective whose |Spearman rank correlation| with an earlier kept one exceeds
+        this is dropped as redundant.
+    pareto_samples : int
+        Surrogate evaluations (a power of two: a Sobol sequence) for the Pareto set.
+    confirm : int
+        Designs picked from the surrogate's Pareto set and run on the full model.
+    seed : int
+        Seed of the folds, the networks and the large sample.
+    """
+
+    surrogates: tuple[str, ...] = SURROGATES
+    folds: int = 5
+    spearman_limit: float = 0.95
+    pareto_samples: int = 2**20
+    confirm: int = 6
+    seed: int = 0
+
+
 @dataclass(frozen=True)
 class Study:
     """A set-up study, read and checked from its file by :func:`load_study`."""
@@ -182,6 +262,7 @@ class Study:
     time_limit_s: float | None = None
     retries: int = 1
     save_channels: bool = False
+    optimise: OptimiseSpec = OptimiseSpec()
 
     def factor(self, name: str) -> Factor:
         """The factor called ``name``."""
@@ -195,7 +276,7 @@ class Study:
         values = {}
         for name, value in case.items():
             values.update(self.factor(name).setup_values(value))
-        return values
+        return resolve_clicks(values, self.base_setup)
 
     def base_value(self, factor: Factor):
         """The base set-up's value of a factor (its first key's)."""
@@ -218,6 +299,7 @@ _TOP_KEYS = {
     "design",
     "run",
     "store",
+    "optimise",
 }
 
 
@@ -306,7 +388,30 @@ def study_from_dict(data: dict, source: Path) -> Study:
         time_limit_s=None if limit is None else float(limit),
         retries=int(run.get("retries", 1)),
         save_channels=bool(store.get("channels", False)),
+        optimise=_optimise(data.get("optimise", {}), source),
     )
+
+
+def _optimise(table, source: Path) -> OptimiseSpec:
+    if not isinstance(table, dict):
+        raise InputError("[optimise] is a table", file=source, key="optimise")
+    _known(table, {f.name for f in dataclasses.fields(OptimiseSpec)}, source, "optimise.")
+    spec = OptimiseSpec(**{k: tuple(v) if isinstance(v, list) else v for k, v in table.items()})
+    unknown = [name for name in spec.surrogates if name not in SURROGATES]
+    if unknown or not spec.surrogates:
+        raise InputError(
+            f"surrogates are some of {', '.join(SURROGATES)}",
+            file=source,
+            key="optimise.surrogates",
+        )
+    for key, low in (("folds", 2), ("confirm", 0), ("pareto_samples", 2)):
+        value = getattr(spec, key)
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise InputError(f"an integer >= {low} is required", file=source, key=f"optimise.{key}")
+    if spec.pareto_samples & (spec.pareto_samples - 1):
+        raise InputError("a power of two is required", file=source, key="optimise.pareto_samples")
+    _finite(spec.spearman_limit, source, "optimise.spearman_limit", low=0.0, high=1.0)
+    return spec
 
 
 def _factor(table, index: int, base, source: Path) -> Factor:
@@ -318,6 +423,7 @@ def _factor(table, index: int, base, source: Path) -> Factor:
         raise InputError("give exactly one of 'key' or 'keys'", file=source, key=where + "key")
     keys = (table["key"],) if "key" in table else tuple(table["keys"])
     known = base.parameter_names()
+    known += [f"{axle}.damper_clicks.{f}" for axle in ("front", "rear") for f in CLICK_FIELDS]
     for key in keys:
         if key not in known:
             raise InputError(
@@ -336,8 +442,13 @@ def _factor(table, index: int, base, source: Path) -> Factor:
     else:
         levels = ()
     factor = Factor(str(table.get("name", keys[0])), keys, levels)
+    if factor.integer and not all(
+        isinstance(v, int | float) and not isinstance(v, bool) and 0 <= v <= 5 for v in levels
+    ):
+        raise InputError("damper adjuster levels are clicks 0-5", file=source, key=where + "levels")
     for level in levels:
-        check_setup_values(base, factor.setup_values(level), source, where + "levels")
+        values = resolve_clicks(factor.setup_values(level), base.to_dict())
+        check_setup_values(base, values, source, where + "levels")
     return factor
 
 

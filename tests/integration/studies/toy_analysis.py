@@ -37,3 +37,24 @@ def toy(vehicle, fail_at=None, hang_at=None, kill_at=None, kill_once_file=None, 
             os.kill(os.getpid(), signal.SIGKILL)
     summary = {"score": score(camber, pressure), "camber_deg": camber, "ok": True}
     return Outcome.for_vehicle("toy", vehicle, Status.PASSED, "toy done", summary=summary)
+
+
+def trade_off(camber_deg: float, pressure_kpa: float, lever_m: float, clicks: int):
+    """Two smooth objectives that trade off (the optimisation tests): ``grip`` is best at
+    -2 deg and 60 kPa, ``wear`` at 0 deg and 100 kPa; the lever and the clicks add a
+    small smooth term and a step; ``grip_copy`` is a monotone function of ``grip``."""
+    grip = (camber_deg + 2.0) ** 2 + ((pressure_kpa - 60.0) / 20.0) ** 2 + 40.0 * lever_m
+    wear = camber_deg**2 + ((pressure_kpa - 100.0) / 20.0) ** 2 + 0.05 * clicks
+    return {"grip": 1.0 + grip, "wear": 1.0 + wear, "grip_copy": (1.0 + grip) ** 3}
+
+
+def toy_trade_off(vehicle):
+    """``trade_off`` of the front camber, pressure, anti-roll lever and bump clicks."""
+    front = vehicle.setup.front
+    summary = trade_off(
+        math.degrees(front.static_camber_rad),
+        front.tyre_pressure_pa / 1000.0,
+        front.arb_rocker_lever_m,
+        front.damper_clicks.bump_low,
+    )
+    return Outcome.for_vehicle("toy", vehicle, Status.PASSED, "toy done", summary=summary)

@@ -1,0 +1,158 @@
+"""Global approximations of a study's objectives over its factors, and their errors.
+
+Every surrogate maps points of the unit cube (one column per factor, see
+:meth:`~fsae_mbs.studies.study_file.Factor.to_unit`) to one objective, and is judged by
+k-fold cross-validation: each case predicted by a model that did not see it.
+
+- ``"mlp"``: a neural network (scikit-learn ``MLPRegressor``, two tanh layers, early
+  stopping on a held-out share of the training cases), inputs and output standardised.
+- ``"rbf"``: a radial basis function interpolant (scipy ``RBFInterpolator``, thin-plate
+  spline with a linear tail and light smoothing).
+- ``"quadratic"``: a full quadratic response surface by ridge-regularised least squares.
+
+scikit-learn is an extra (``pip install 'fsae_mbs[optimise]'``), imported when the MLP is
+built.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fsae_mbs.errors import require_extra
+
+#: Points per prediction call (bounds the memory of the RBF and quadratic features).
+CHUNK = 131072
+
+
+class MlpSurrogate:
+    """Neural network with early stopping (scikit-learn), standardised in and out."""
+
+    def __init__(self, seed: int = 0, hidden: tuple[int, ...] = (32, 32)):
+        self.seed, self.hidden = seed, hidden
+
+    def fit(self, x, y) -> MlpSurrogate:
+        require_extra("sklearn", "optimise")
+        from sklearn.compose import TransformedTargetRegressor
+        from sklearn.neural_network import MLPRegressor
+        from sklearn.pipeline import make_pipeline
+        from sklearn.preprocessing import StandardScaler
+
+        network = MLPRegressor(
+            hidden_layer_sizes=self.hidden,
+            activation="tanh",
+            alpha=1e-3,
+            learning_rate_init=3e-3,
+            max_iter=4000,
+            early_stopping=True,
+            validation_fraction=0.15,
+            n_iter_no_change=60,
+            random_state=self.seed,
+        )
+        self.model = TransformedTargetRegressor(
+            regressor=make_pipeline(StandardScaler(), network), transformer=StandardScaler()
+        ).fit(np.asarray(x), np.asarray(y))
+        return self
+
+    def predict(self, x) -> np.ndarray:
+        return self.model.predict(np.asarray(x))
+
+
+class RbfSurrogate:
+    """Thin-plate-spline radial basis functions with a linear tail (scipy)."""
+
+    def __init__(self, seed: int = 0, smoothing: float = 1e-3):
+        self.smoothing = smoothing
+
+    def fit(self, x, y) -> RbfSurrogate:
+        from scipy.interpolate import RBFInterpolator
+
+        y = np.asarray(y, dtype=float)
+        self.mean, self.scale = y.mean(), y.std() or 1.0
+        self.model = RBFInterpolator(
+            np.asarray(x, dtype=float),
+            (y - self.mean) / self.scale,
+            kernel="thin_plate_spline",
+            degree=1,
+            smoothing=self.smoothing,
+        )
+        return self
+
+    def predict(self, x) -> np.ndarray:
+        return self.mean + self.scale * self.model(np.asarray(x, dtype=float))
+
+
+class QuadraticSurrogate:
+    """Full quadratic response surface (constant, linear, squares and cross terms)."""
+
+    def __init__(self, seed: int = 0, ridge: float = 1e-6):
+        self.ridge = ridge
+
+    @staticmethod
+    def features(x) -> np.ndarray:
+        x = np.asarray(x, dtype=float) - 0.5
+        rows, dims = x.shape
+        upper = np.triu_indices(dims)
+        return np.hstack([np.ones((rows, 1)), x, x[:, upper[0]] * x[:, upper[1]]])
+
+    def fit(self, x, y) -> QuadraticSurrogate:
+        a = self.features(x)
+        gram = a.T @ a
+        gram += self.ridge * np.trace(gram) / gram.shape[0] * np.eye(gram.shape[0])
+        self.coefficients = np.linalg.solve(gram, a.T @ np.asarray(y, dtype=float))
+        return self
+
+    def predict(self, x) -> np.ndarray:
+        return self.features(x) @ self.coefficients
+
+
+SURROGATE_CLASSES = {"mlp": MlpSurrogate, "rbf": RbfSurrogate, "quadratic": QuadraticSurrogate}
+LABELS = {"mlp": "neural network (MLP)", "rbf": "radial basis functions", "quadratic": "quadratic"}
+
+
+def make_surrogate(kind: str, seed: int = 0):
+    """An unfitted surrogate of ``kind`` (``"mlp"``, ``"rbf"``, ``"quadratic"``)."""
+    return SURROGATE_CLASSES[kind](seed=seed)
+
+
+def predict(model, x) -> np.ndarray:
+    """``model.predict`` over many points, in chunks of :data:`CHUNK`."""
+    x = np.asarray(x, dtype=float)
+    return np.concatenate([model.predict(x[i : i + CHUNK]) for i in range(0, len(x), CHUNK)])
+
+
+def cross_validated(kind: str, x, y, folds: int = 5, seed: int = 0) -> np.ndarray:
+    """Out-of-fold predictions of ``y`` (one objective): each case by the surrogate
+    trained on the other folds (shuffled k-fold)."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    order = np.random.default_rng(seed).permutation(len(y))
+    predicted = np.empty_like(y)
+    for test in np.array_split(order, folds):
+        train = np.setdiff1d(order, test)
+        model = make_surrogate(kind, seed).fit(x[train], y[train])
+        predicted[test] = model.predict(x[test])
+    return predicted
+
+
+def approximation_errors(actual, predicted) -> dict[str, float]:
+    """The approximation errors of predictions against the model's values.
+
+    Returns
+    -------
+    dict
+        ``mean_relative_error``: mean of ``|predicted - actual| / |actual|``;
+        ``normalised_std``: standard deviation of the error over that of the values
+        (0 perfect, 1 no better than the mean); ``correlation``: Pearson's r between
+        predicted and actual.
+    """
+    actual, predicted = np.asarray(actual, dtype=float), np.asarray(predicted, dtype=float)
+    error = predicted - actual
+    spread = actual.std()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        relative = np.abs(error) / np.abs(actual)
+    return {
+        "mean_relative_error": float(np.mean(relative[np.isfinite(relative)]))
+        if np.isfinite(relative).any()
+        else float("nan"),
+        "normalised_std": float(error.std() / spread) if spread > 0 else float("nan"),
+        "correlation": float(np.corrcoef(actual, predicted)[0, 1]) if spread > 0 else float("nan"),
+    }
