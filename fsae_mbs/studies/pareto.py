@@ -13,6 +13,10 @@ from __future__ import annotations
 import numpy as np
 
 
+#: Front points found by elimination before the rest goes to the non-dominated sort.
+HEADS = 32
+
+
 def dominates(a, b) -> np.ndarray:
     """True where row ``a`` dominates row ``b`` (no worse anywhere, better somewhere);
     broadcasts over leading axes."""
@@ -68,8 +72,11 @@ def _front_of_many(points: np.ndarray) -> np.ndarray:
     low, high = points.min(axis=0), points.max(axis=0)
     span = np.where(high > low, high - low, 1.0)
     order = np.argsort(((points - low) / span).sum(axis=1), kind="stable")
+    heads, survivors = _eliminate(points[order], steps=HEADS)  # most points go here
     keep = np.zeros(points.shape[0], dtype=bool)
-    keep[order[_nondominated(points[order])]] = True
+    keep[order[heads]] = True
+    if survivors.size:
+        keep[order[survivors[_nondominated(points[order[survivors]])]]] = True
     return keep
 
 
@@ -87,10 +94,21 @@ def _nondominated(points: np.ndarray) -> np.ndarray:
     return keep
 
 
-def _eliminate(points: np.ndarray) -> np.ndarray:
-    """Non-dominated mask of ``points`` given in order of increasing summed score."""
+def _eliminate(points: np.ndarray, steps: int | None = None):
+    """Non-dominated mask of ``points`` given in order of increasing summed score; with
+    ``steps``, after that many front points: (their indices, the indices no one of them
+    dominates)."""
     alive = np.arange(points.shape[0])
     keep = np.zeros(points.shape[0], dtype=bool)
+    if steps is not None:
+        found = []
+        while alive.size and len(found) < steps:
+            head = points[alive[0]]
+            found.append(alive[0])
+            others = points[alive[1:]]
+            beaten = np.all(head <= others, axis=1) & np.any(head < others, axis=1)
+            alive = alive[1:][~beaten]
+        return np.array(found, dtype=int), alive
     while alive.size:
         head = points[alive[0]]
         keep[alive[0]] = True

@@ -66,13 +66,13 @@ class RbfSurrogate:
     def fit(self, x, y) -> RbfSurrogate:
         from scipy.interpolate import RBFInterpolator
 
-        y = np.asarray(y, dtype=float)
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
         self.mean, self.scale = y.mean(), y.std() or 1.0
         self.model = RBFInterpolator(
-            np.asarray(x, dtype=float),
+            x,
             (y - self.mean) / self.scale,
             kernel="thin_plate_spline",
-            degree=1,
+            degree=1 if len(x) > x.shape[1] + 1 else 0,  # a linear tail needs d + 1 points
             smoothing=self.smoothing,
         )
         return self
