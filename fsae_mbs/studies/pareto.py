@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import numpy as np
 
-
 #: Front points found by elimination before the rest goes to the non-dominated sort.
 HEADS = 32
 
