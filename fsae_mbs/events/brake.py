@@ -1,8 +1,9 @@
 """Brake test (docs/procedures.md, Brake test): 95 m straight, launch, first-gear run to
 65.7 km/h, full stop; the wheel lock times and the stopping distance.
 
-Passes when every wheel locks before the stop and the car stops within the straight. The
-lock detection is :func:`wheel_locks` (one place to change the criterion).
+Passes when every wheel locks before the stop and the car stops within the straight. A
+wheel locks when its slip ratio stays at or below -0.9 for 50 ms while the car moves faster
+than 1.5 m/s (:func:`fsae_mbs.events.wheel_lock.lock_times`, through :func:`wheel_locks`).
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from fsae_mbs.drivers import (
     Step,
 )
 from fsae_mbs.drivers import Path as DrivingLine
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, common, plots, wheel_lock
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.procedure import road_friction, standing_start
 from fsae_mbs.events.report import number
@@ -136,7 +137,7 @@ def run(
         summary.update(all_locked=False, lock_time_s=dict.fromkeys(ch.CODES))
         verdict.error("the model gave no wheel-spin channels")
         return common.finish(NAME, vehicle, summary, verdict, [output])
-    locks = wheel_locks(*speeds, brake_start, procedure)
+    locks = wheel_locks(*speeds, brake_start, loaded_radius_m(vehicle))
     summary["lock_time_s"] = locks
     summary["lock_delay_s"] = {
         code: (None if t is None else common.ms(t - (stop["brake_start_time_s"] or brake_start)))
@@ -167,16 +168,14 @@ def wheel_and_car_speeds(model, trace):
     return time_s, car_speed, spins
 
 
-def wheel_locks(time_s, car_speed_m_per_s, spins, brake_start_s: float, procedure: BrakeTest):
-    """Each wheel's lock time after ``brake_start_s`` (0.1 ms), or None when it never locks:
-    its spin falls to (near) zero while the car still moves."""
-    locks = analysis.lock_times(
-        time_s,
-        car_speed_m_per_s,
-        spins,
-        brake_start_s,
-        moving_speed_m_per_s=procedure.stop_speed_kph * KPH,
-    )
+def wheel_locks(time_s, car_speed_m_per_s, spins, brake_start_s: float, radius_m: float):
+    """Each wheel's lock time after ``brake_start_s`` (to 0.1 ms), s, or None when it never
+    locks: its slip ratio from spin x ``radius_m`` against the car speed stays at or below
+    :data:`~fsae_mbs.events.wheel_lock.LOCK_SLIP_RATIO` for
+    :data:`~fsae_mbs.events.wheel_lock.MIN_LOCK_DURATION_S` while the car moves faster than
+    :data:`~fsae_mbs.events.wheel_lock.MIN_MOVING_SPEED_M_PER_S`."""
+    slips = wheel_lock.slip_ratios(car_speed_m_per_s, spins, radius_m)
+    locks = wheel_lock.lock_times(time_s, car_speed_m_per_s, slips, start_time_s=brake_start_s)
     return {code: common.ms(t) for code, t in locks.items()}
 
 

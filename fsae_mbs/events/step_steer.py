@@ -1,10 +1,13 @@
 """Step-steer series (docs/procedures.md, Step-steer series): steady states at constant
 speed after successive steering-wheel steps, and the understeer gradient K_us.
 
-The front steer angle of each steady state is the mean of the front road-wheel angle
-channels where the model gives them, else tau_s x steering-wheel angle, with tau_s from
-the Ackermann test (the registry passes it) or the geometric estimate. Passes with two or
-more steady states (a series that ends at the car's limit still gives a gradient).
+As the procedure says, the front steer angle of each steady state is delta_p = tau_s x
+steering-wheel angle, with tau_s from the Ackermann test (the registry passes it) or,
+without one, the geometric estimate: K_us then includes what the steering system gives way
+under the tyres' aligning moments (compliance understeer). The gradient of the model's
+front road-wheel angle channels is reported beside it (``k_us_road_wheel_rad_per_g``).
+Passes with two or more steady states (a series that ends at the car's limit still gives
+a gradient).
 """
 
 from __future__ import annotations
@@ -30,13 +33,16 @@ from fsae_mbs.drivers import (
 from fsae_mbs.events import analysis, common, plots
 from fsae_mbs.events.procedure import road_friction, select_gear
 from fsae_mbs.events.report import number
+from fsae_mbs.events.understeer import understeer_by_steering_wheel
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G
 
 NAME = "step-steer"
 #: The gradient's figures, None until two steady states give them.
-FIT_KEYS = ("k_us_rad_per_g", "slope_rad_per_g", "intercept_rad", "beta_gradient_deg_per_g",
-            "linear_limit_g")  # fmt: skip
+FIT_KEYS = (
+    "k_us_rad_per_g", "slope_rad_per_g", "intercept_rad", "beta_gradient_deg_per_g",
+    "linear_limit_g", "k_us_road_wheel_rad_per_g", "slope_road_wheel_rad_per_g",
+)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -108,8 +114,8 @@ def run(
 ) -> Outcome:
     """Step-steer series at constant speed: steady states and the understeer gradient.
 
-    ``tau_s``: the steering ratio for the front steer angle where the model gives no
-    road-wheel angles (None: the geometric estimate).
+    ``tau_s``: the steering ratio of the Ackermann test, for delta_p = tau_s x
+    steering-wheel angle (None: the geometric estimate).
     """
     from fsae_mbs.drivers import steering_ratio_estimate
 
@@ -123,14 +129,10 @@ def run(
     verdict = common.run_verdict(output)
     trace = output.trace
     time_s = trace["time_s"]
+    origin = "Ackermann test" if tau_s else "geometric estimate"
+    tau_s = tau_s or steering_ratio_estimate(vehicle)
     front_steer = common.front_steer_deg(output.channels, time_s)
-    if front_steer is not None:
-        road_wheel = np.radians(front_steer)
-        source = "front road-wheel angle channels"
-    else:
-        tau_s = tau_s or steering_ratio_estimate(vehicle)
-        road_wheel = tau_s * trace["steering_wheel_rad"]
-        source = f"tau_s = {tau_s:.4f} x steering-wheel angle"
+    road_wheel = None if front_steer is None else np.radians(front_steer)
     points = []
     for record in output.driver.log:
         if not record.name.startswith("step") or record.end_time_s is None:
@@ -141,18 +143,21 @@ def run(
         if math.degrees(spread) > procedure.steady_tolerance_deg_per_s:
             continue  # ended on its time limit or by an abort, not in a steady state
         points.append(_steady_point(trace, road_wheel, record.end_time_s, procedure))
-    summary["steer_source"] = source
-    summary["points"] = [_point_summary(p) for p in points]
+    summary["steer_source"] = f"tau_s = {tau_s:.4f} x steering-wheel angle ({origin})"
+    summary["tau_s"] = float(tau_s)
+    summary["points"] = [_point_summary(p, tau_s) for p in points]
     summary.update(dict.fromkeys(FIT_KEYS))
+    summary["tau_s_road_wheel"] = None
     if len(points) >= 2:
-        fit = analysis.understeer_gradient(points, vehicle.wheelbase_m)
+        fit = _gradients(points, tau_s, vehicle.wheelbase_m, road_wheel is not None)
         summary.update({key: fit[key] for key in FIT_KEYS})
         summary["linear_points"] = fit["linear_points"]
         summary["fit_speed_kph"] = fit["speed_m_per_s"] / KPH
-        summary["tau_s"] = float(np.mean([p.steer_rad / p.steering_wheel_rad for p in points]))
+        if road_wheel is not None:
+            ratios = [p.steer_rad / p.steering_wheel_rad for p in points]
+            summary["tau_s_road_wheel"] = float(np.mean(ratios))
     else:
         verdict.fail(f"only {len(points)} steady state(s): no gradient")
-        summary["tau_s"] = None
     if len(points) < procedure.steps and verdict.passed:
         verdict.reason = f"{len(points)} of {procedure.steps} steps steady"
     if output.driver.outcome is None or not output.driver.outcome.completed:
@@ -163,15 +168,29 @@ def run(
     return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
 
 
+def _gradients(points, tau_s: float, wheelbase_m: float, with_road_wheel: bool) -> dict:
+    """K_us by steering wheel (tau_s x its angle) and, with road-wheel angles, by road wheel."""
+    return understeer_by_steering_wheel(
+        [p.steering_wheel_rad for p in points],
+        [p.lat_acc_m_per_s2 for p in points],
+        [p.speed_m_per_s for p in points],
+        tau_s,
+        wheelbase_m,
+        road_wheel_rad=[p.steer_rad for p in points] if with_road_wheel else None,
+        side_slip_rad=[p.side_slip_rad for p in points],
+    )
+
+
 def _steady_point(trace, road_wheel, end_time_s: float, procedure) -> analysis.SteadyPoint:
-    """Means over the steady window that closes a step."""
+    """Means over the steady window that closes a step (``steer_rad``: the road-wheel angle,
+    NaN without road-wheel channels)."""
 
     def mean(values):
         return analysis.steady_mean(trace["time_s"], values, end_time_s, procedure.steady_window_s)
 
     return analysis.SteadyPoint(
         steering_wheel_rad=mean(trace["steering_wheel_rad"]),
-        steer_rad=mean(road_wheel),
+        steer_rad=math.nan if road_wheel is None else mean(road_wheel),
         lat_acc_m_per_s2=mean(trace["ay_m_per_s2"]),
         side_slip_rad=mean(trace["side_slip_rad"]),
         speed_m_per_s=mean(trace["speed_m_per_s"]),
@@ -179,10 +198,13 @@ def _steady_point(trace, road_wheel, end_time_s: float, procedure) -> analysis.S
     )
 
 
-def _point_summary(point: analysis.SteadyPoint) -> dict:
+def _point_summary(point: analysis.SteadyPoint, tau_s: float) -> dict:
+    """A steady point for the summary: ``steer_deg`` is the procedure's delta_p = tau_s x
+    steering-wheel angle, ``road_wheel_deg`` the model's (None without its channels)."""
     return {
         "steering_wheel_deg": math.degrees(point.steering_wheel_rad),
-        "steer_deg": math.degrees(point.steer_rad),
+        "steer_deg": math.degrees(tau_s * point.steering_wheel_rad),
+        "road_wheel_deg": None if math.isnan(point.steer_rad) else math.degrees(point.steer_rad),
         "lat_acc_g": point.lat_acc_m_per_s2 / G,
         "side_slip_deg": math.degrees(point.side_slip_rad),
         "speed_kph": point.speed_m_per_s / KPH,
@@ -193,7 +215,8 @@ def _point_summary(point: analysis.SteadyPoint) -> dict:
 def key_figures(summary: dict) -> str:
     """The step-steer series' line of the events table."""
     return (
-        f"K_us {number(summary.get('k_us_rad_per_g'), '{:.4f}')} rad/g, "
+        f"K_us {number(summary.get('k_us_rad_per_g'), '{:.4f}')} rad/g by steering wheel, "
+        f"{number(summary.get('k_us_road_wheel_rad_per_g'), '{:.4f}')} by road wheel, "
         f"{len(summary.get('points') or [])} points"
     )
 
@@ -219,7 +242,8 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
 
 def step_steer_plot(lat_acc_g, steer_deg, side_slip_deg, fit_slope_deg_per_g, file: Path,
                     fit_intercept_deg: float = 0.0) -> Path:  # fmt: skip
-    """Steady-state road-wheel steer and side-slip against lateral acceleration."""
+    """Steady-state front steer (tau_s x steering-wheel angle) and side-slip against lateral
+    acceleration."""
     figure, (steer_axis, slip_axis) = plots.new_figure(2)
     lat_acc_g = np.asarray(lat_acc_g)
     steer_axis.plot(lat_acc_g, steer_deg, "C0o-", label="steady states")

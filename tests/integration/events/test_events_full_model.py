@@ -1,12 +1,14 @@
 """FSAE events on the full-vehicle multibody model (quick variants), checking physics.
 
 - tilt: the normal forces sum to m g cos(theta) (quasi-static platform; docs/procedures.md);
-- brake: a higher front brake balance locks the front wheels earlier;
+- brake: a higher front brake balance locks the front wheels earlier; too little front
+  brake leaves the fronts unlocked and fails the test;
 - acceleration: the photocell time matches the driver's trace, up-shifts at the shift speed;
 - skidpad: lateral acceleration = v^2 / R of the driving line;
 - Ackermann: tau_s = l / R / steering-wheel angle agrees with the model's own road-wheel
   angles (steer_fl/fr_deg channels) and the assumed ratio of about 0.18 (docs/fsae_reference.md);
-- step steer: K_us = slope - l g / v^2 of its own points.
+- step steer: K_us = slope - l g / v^2 of its own points (tau_s x steering-wheel angle),
+  and the road-wheel channels' K_us beside it.
 """
 
 import dataclasses
@@ -56,6 +58,18 @@ def test_brake_more_front_balance_locks_the_fronts_earlier(vehicle):
     assert front_lock(delays[0.75]) < front_lock(delays[0.55])
 
 
+def test_brake_too_little_front_brake_leaves_the_fronts_unlocked_and_fails(vehicle):
+    # 30 % of the brake torque at the front, whose axle carries about half the weight and
+    # more under braking: the fronts cannot reach the lock slip, the rears lock
+    setup = vehicle.setup.with_values({"brake_balance_front": 0.30})
+    summary = run_event("brake", vehicle.with_setup(setup), quick=True).summary
+    locks = summary["lock_time_s"]
+    assert locks["fl"] is None and locks["fr"] is None, locks
+    assert locks["rl"] is not None and locks["rr"] is not None, locks
+    assert summary["passed"] is False
+    assert "not every wheel locked (fl, fr did not)" in summary["reason"]
+
+
 def test_acceleration_photocells_and_upshifts(vehicle):
     report = run_event("acceleration", vehicle)
     summary, trace = report.summary, report.channels["driver_trace"]
@@ -92,6 +106,9 @@ def test_step_steer_k_us_is_its_slope_minus_l_g_over_v2(vehicle):
     speed = summary["fit_speed_kph"] * KPH
     expected = summary["slope_rad_per_g"] - vehicle.wheelbase_m * G / speed**2
     assert summary["k_us_rad_per_g"] == pytest.approx(expected)
+    # the road-wheel channels' gradient beside it; the two differ by what the steering
+    # gives way and by tau_s against the model's own ratio (a few thousandths of a rad/g)
+    assert summary["k_us_road_wheel_rad_per_g"] == pytest.approx(expected, abs=0.01)
     lat = [p["lat_acc_g"] for p in summary["points"]]
     assert all(b > a for a, b in zip(lat, lat[1:], strict=False))  # more steer, more a_y
     assert math.isfinite(summary["beta_gradient_deg_per_g"])

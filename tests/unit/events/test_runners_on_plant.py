@@ -58,6 +58,29 @@ def test_more_front_brake_balance_locks_the_fronts_earlier(vehicle, tmp_path):
     assert (tmp_path / "0.75" / "brake" / "wheel_speeds.png").exists()
 
 
+def test_too_little_front_brake_leaves_the_fronts_rolling_and_fails(vehicle):
+    # 600 N m of brake torque at 30 % front: about 770 N at the front axle against some
+    # 1.6 kN of front grip (the plant's axle locks when the demand exceeds mu Fz), while the
+    # rear asks for 1.8 kN of about 1.2 kN: the rears lock, the fronts roll to the stop.
+    setup = vehicle.setup.with_values({"brake_balance_front": 0.30})
+    backend = PlantBackend(brake_torque_nm=600.0)
+    summary = run_event("brake", vehicle.with_setup(setup), quick=True, backend=backend).summary
+    assert summary["stopped"], summary
+    assert summary["lock_time_s"]["fl"] is None and summary["lock_time_s"]["fr"] is None
+    assert summary["lock_time_s"]["rl"] is not None and summary["lock_time_s"]["rr"] is not None
+    assert summary["all_locked"] is False and summary["passed"] is False
+    assert "not every wheel locked (fl, fr did not)" in summary["reason"]
+
+
+def test_a_wheel_slowed_to_a_stop_with_the_car_is_not_locked(vehicle):
+    # 300 N m of brake torque stays below the grip of both axles: every wheel rolls
+    # (spin = v / R) down to the stop, and its slowing with the car is no lock.
+    backend = PlantBackend(brake_torque_nm=300.0)
+    summary = run_event("brake", vehicle, quick=True, backend=backend).summary
+    assert summary["stopped"], summary
+    assert summary["lock_time_s"] == dict.fromkeys(("fl", "fr", "rl", "rr"))
+
+
 def test_acceleration_time_is_taken_between_the_photocells(vehicle):
     backend = PlantBackend()
     report = run_event("acceleration", vehicle, backend=backend)
@@ -118,6 +141,21 @@ def test_step_steer_k_us_is_the_slope_minus_l_g_over_v2(vehicle):
     assert summary["slope_rad_per_g"] == pytest.approx(slope)
     assert summary["k_us_rad_per_g"] > 0.0  # the plant's stiffer rear axle: understeer
     assert all(p["speed_kph"] == pytest.approx(50.0, abs=0.5) for p in points)  # held speed
+
+
+def test_step_steer_front_steer_is_tau_s_times_the_steering_wheel_angle(vehicle):
+    # docs/procedures.md: delta_p = tau_s x steering-wheel angle, so the fitted slope scales
+    # with the tau_s given (the same steady states); the plant gives no road-wheel angles
+    slopes = {}
+    for tau_s in (PLANT_STEERING_RATIO, 1.1 * PLANT_STEERING_RATIO):
+        summary = run_event("step-steer", vehicle, quick=True, backend=PlantBackend(),
+                            tau_s=tau_s).summary  # fmt: skip
+        assert summary["tau_s"] == tau_s
+        assert summary["k_us_road_wheel_rad_per_g"] is None
+        point = summary["points"][0]
+        assert point["steer_deg"] == pytest.approx(tau_s * point["steering_wheel_deg"])
+        slopes[tau_s] = summary["slope_rad_per_g"]
+    assert slopes[1.1 * PLANT_STEERING_RATIO] == pytest.approx(1.1 * slopes[PLANT_STEERING_RATIO])
 
 
 def test_step_steer_keeps_only_steps_that_reached_a_steady_state(vehicle):
