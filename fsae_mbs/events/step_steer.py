@@ -133,7 +133,8 @@ def run(
     tau_s = tau_s or steering_ratio_estimate(vehicle)
     front_steer = common.front_steer_deg(output.channels, time_s)
     road_wheel = None if front_steer is None else np.radians(front_steer)
-    points = []
+    torque = common.channel_at(output.channels, "steering_wheel_torque_nm", time_s)
+    points, torques = [], []
     for record in output.driver.log:
         if not record.name.startswith("step") or record.end_time_s is None:
             continue
@@ -143,9 +144,15 @@ def run(
         if math.degrees(spread) > procedure.steady_tolerance_deg_per_s:
             continue  # ended on its time limit or by an abort, not in a steady state
         points.append(_steady_point(trace, road_wheel, record.end_time_s, procedure))
+        held = None if torque is None else analysis.steady_mean(
+            time_s, torque, record.end_time_s, procedure.steady_window_s)  # fmt: skip
+        torques.append(held)
     summary["steer_source"] = f"tau_s = {tau_s:.4f} x steering-wheel angle ({origin})"
     summary["tau_s"] = float(tau_s)
-    summary["points"] = [_point_summary(p, tau_s) for p in points]
+    summary["points"] = [
+        {**_point_summary(p, tau_s), "steering_wheel_torque_nm": held}
+        for p, held in zip(points, torques, strict=True)
+    ]
     summary.update(dict.fromkeys(FIT_KEYS))
     summary["tau_s_road_wheel"] = None
     if len(points) >= 2:

@@ -219,12 +219,13 @@ def _read_dampers(table: Table) -> DamperCurves:
 def _read_steering(table: Table) -> Steering:
     table.known(
         "rack_travel_per_steering_wheel_mm_per_rad", "rack_travel_limit_mm",
-        "steering_wheel_limit_deg",
+        "steering_wheel_limit_deg", "torsional_stiffness_nm_per_rad",
     )  # fmt: skip
     return Steering(
         table.positive("rack_travel_per_steering_wheel_mm_per_rad") * MM,
         table.positive("rack_travel_limit_mm") * MM,
         math.radians(table.positive("steering_wheel_limit_deg")),
+        table.positive("torsional_stiffness_nm_per_rad", default=None),
     )
 
 

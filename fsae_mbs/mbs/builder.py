@@ -33,8 +33,12 @@ Topology (one suspension degree of freedom per corner plus wheel spin; docs/proc
   (re-centred every step) for the vertical force, and a damper on the wheel spin for the
   tyre's low-speed damping (explicitly it would be unstable at rest for h > 1 ms).
 
-Steering moves the tie-rod inner points of the front corners with the rack: their
-chassis markers are moved each step.
+Steering: the inner tie-rod points of the steered corners sit on a rack body on a prismatic
+joint along the chassis y axis. Its travel relative to the chassis is a coordinate held
+towards ``p theta`` (p the rack ratio, theta the steering-wheel angle, set each step as the
+element's offset) by a spring-damper of the steering system's rate ``k / p^2``
+(:mod:`fsae_mbs.mbs.steering`), implicit, so the rack gives way under the tie-rod forces;
+a rigid steering (no stiffness given) holds it there by a constraint.
 """
 
 from __future__ import annotations
@@ -44,7 +48,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.mbs import geometry
+from fsae_mbs.mbs import geometry, steering
 from fsae_mbs.mbs._exudyn import exu, items
 from fsae_mbs.mbs.road import FlatRoad, Road
 from fsae_mbs.units import G
@@ -78,8 +82,6 @@ class CornerItems:
     upright_torque: int = -1
     spin_load: int = -1
     spin_marker: int = -1
-    tierod_inner_marker: int = -1
-    tierod_inner_local: np.ndarray = field(default_factory=lambda: np.zeros(3))
     link_objects: dict = field(default_factory=dict)
     pushrod: int = -1
     spring_lock: int = -1
@@ -135,6 +137,11 @@ class Model:
     arb: dict = field(default_factory=dict)
     heave: dict = field(default_factory=dict)
     spin_locks: list = field(default_factory=list)
+    #: rack node and body, and the steering element on the rack travel (a spring-damper, or
+    #: a constraint if rigid); None without steered corners
+    rack_node: object = None
+    rack_body: object = None
+    rack_connector: object = None
     preloads_n: list = field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0])
 
 
@@ -293,6 +300,7 @@ class _Builder:
         com = self.rigid_marker(model.chassis_body, chassis.centre_m, chassis.centre_m)
         model.chassis_force = self.mbs.AddLoad(items.LoadForceVector(markerNumber=com))
         model.chassis_torque = self.mbs.AddLoad(items.LoadTorqueVector(markerNumber=com))
+        self.build_rack()
         self.build_driveline()
         for item in model.corners:
             self.build_corner(item)
@@ -313,14 +321,18 @@ class _Builder:
         item.spin_local_axis = c.spin_axis.copy()
         item.ride_height_local = c.points["ride_height"] - chassis.centre_m
         for name, (inner, outer, length) in c.links.items():
-            m_inner = self.position_marker(model.chassis_body, chassis.centre_m, c.points[inner])
+            if name == "tierod" and c.steered and model.rack_body is not None:
+                m_inner = self.position_marker(
+                    model.rack_body, model.masses.rack.centre_m, c.points[inner]
+                )
+            else:
+                m_inner = self.position_marker(
+                    model.chassis_body, chassis.centre_m, c.points[inner]
+                )
             m_outer = self.position_marker(item.upright_body, upright.centre_m, c.points[outer])
             item.link_objects[name] = mbs.AddObject(
                 items.ObjectConnectorDistance(markerNumbers=[m_inner, m_outer], distance=length)
             )
-            if name == "tierod":
-                item.tierod_inner_marker = m_inner
-                item.tierod_inner_local = c.points[inner] - chassis.centre_m
         # rocker: revolute joint about BC_axis -> BC_center, push rod from the upright
         frame = geometry.frame_with_z(c.rocker_axis)
         m_pivot_c = self.joint_marker(model.chassis_body, chassis.centre_m, c.rocker_pivot, frame)
@@ -417,6 +429,45 @@ class _Builder:
                 markerNumbers=[self.ground_coordinate, item.spin_marker],
                 dynamicFrictionForce=0.0,
                 frictionProportionalZone=BRAKE_ZONE_RAD_PER_S,
+            )
+        )
+
+    def build_rack(self) -> None:
+        """Rack body on a prismatic joint along chassis y, and its steering element."""
+        model, mbs = self.model, self.mbs
+        rack = model.masses.rack
+        if rack is None:
+            return
+        model.rack_node, model.rack_body = self.rigid_body(rack, "rack")
+        chassis = model.masses.chassis
+        along_y = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # joint x = y
+        on_chassis = self.joint_marker(model.chassis_body, chassis.centre_m, rack.centre_m, along_y)
+        on_rack = self.joint_marker(model.rack_body, rack.centre_m, rack.centre_m, along_y)
+        mbs.AddObject(items.ObjectJointPrismaticX(markerNumbers=[on_chassis, on_rack]))
+        travel = mbs.AddMarker(
+            items.MarkerBodiesRelativeTranslationCoordinate(
+                bodyNumbers=[model.chassis_body, model.rack_body],
+                localPosition0=(rack.centre_m - chassis.centre_m).tolist(),
+                localPosition1=[0.0, 0.0, 0.0],
+                axis0=[0.0, 1.0, 0.0],
+            )
+        )
+        markers = [self.ground_coordinate, travel]
+        setup = model.vehicle.steering
+        if setup.rigid:
+            model.rack_connector = mbs.AddObject(
+                items.ObjectConnectorCoordinate(markerNumbers=markers, offset=0.0)
+            )
+            return
+        rate = steering.rack_rate_n_per_m(
+            setup.torsional_stiffness_nm_per_rad, setup.rack_travel_per_steering_wheel_m_per_rad
+        )
+        model.rack_connector = mbs.AddObject(
+            items.ObjectConnectorCoordinateSpringDamper(
+                markerNumbers=markers,
+                stiffness=rate,
+                damping=steering.rack_damping_n_s_per_m(rate, rack.mass_kg),
+                offset=0.0,
             )
         )
 

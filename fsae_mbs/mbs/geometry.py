@@ -15,7 +15,9 @@ Bodies of the model and their mass (the vehicle's total stays exact, tested):
   that the wheel turns with the upright when the car pitches); the wheel's spin relative to
   its upright is a separate rotational coordinate with the spin inertia
   ``wheel_spin_inertia_kg_m2`` (the small cross term of the two is left out);
-- four rockers (bell cranks) of ``ROCKER_MASS_KG`` each, part of the sprung mass.
+- four rockers (bell cranks) of ``ROCKER_MASS_KG`` each, part of the sprung mass;
+- with steered corners, the steering rack of ``RACK_MASS_KG`` (rack bar and the inner ends
+  of the tie rods) between their inner tie-rod points, part of the sprung mass.
 """
 
 from __future__ import annotations
@@ -32,6 +34,10 @@ from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 ROCKER_MASS_KG = 0.30
 #: ASSUMED: rocker inertia about its centre of mass, each axis, kg m^2.
 ROCKER_INERTIA_KG_M2 = 3.0e-4
+#: ASSUMED: mass of the steering rack (bar, inner tie-rod ends), kg; from the sprung mass.
+RACK_MASS_KG = 1.0
+#: ASSUMED: rack inertia about its centre of mass (a 0.4 m bar), Ixx, Iyy, Izz, kg m^2.
+RACK_INERTIA_KG_M2 = (0.013, 1.0e-4, 0.013)
 #: ASSUMED: unsprung inertia about the wheel centre without wheel spin (upright, hub,
 #: brake and the wheel's transverse inertia), Ixx, Iyy, Izz in upright axes, kg m^2.
 UPRIGHT_INERTIA_KG_M2 = (0.12, 0.05, 0.12)
@@ -265,10 +271,12 @@ class ModelMasses:
     uprights: tuple[BodyMass, ...]
     rockers: tuple[BodyMass, ...]
     wheel_spin_inertia_kg_m2: float
+    rack: BodyMass | None = None  #: None without steered corners
 
     def total(self) -> BodyMass:
         """Mass, centre and inertia of all bodies together (wheel spin inertia included)."""
         bodies = [self.chassis, *self.uprights, *self.rockers]
+        bodies += [] if self.rack is None else [self.rack]
         mass = sum(b.mass_kg for b in bodies)
         centre = sum(b.mass_kg * b.centre_m for b in bodies) / mass
         inertia = np.zeros((3, 3))
@@ -294,7 +302,8 @@ def model_masses(vehicle, corner_list: list[Corner]) -> ModelMasses:
     rockers = tuple(
         BodyMass(ROCKER_MASS_KG, c.rocker_pivot.copy(), rocker_inertia) for c in corner_list
     )
-    others = [*uprights, *rockers]
+    rack = _rack(corner_list)
+    others = [*uprights, *rockers] + ([] if rack is None else [rack])
     m_c = total.total_mass_kg - sum(b.mass_kg for b in others)
     centre = (
         total.total_mass_kg * total.centre_of_mass_m - sum(b.mass_kg * b.centre_m for b in others)
@@ -308,4 +317,13 @@ def model_masses(vehicle, corner_list: list[Corner]) -> ModelMasses:
     inertia = 0.5 * (inertia + inertia.T)
     if m_c <= 0.0 or np.any(np.linalg.eigvalsh(inertia) <= 0.0):
         raise AssemblyError("the unsprung parts and rockers leave no physical chassis body")
-    return ModelMasses(BodyMass(m_c, centre, inertia), uprights, rockers, spin)
+    return ModelMasses(BodyMass(m_c, centre, inertia), uprights, rockers, spin, rack)
+
+
+def _rack(corner_list: list[Corner]) -> BodyMass | None:
+    """The steering rack, centred between the steered corners' inner tie-rod points."""
+    inner = [c.points["tierod_inner"] for c in corner_list if c.steered]
+    if not inner:
+        return None
+    centre = np.mean(inner, axis=0)
+    return BodyMass(RACK_MASS_KG, centre, np.diag(RACK_INERTIA_KG_M2))

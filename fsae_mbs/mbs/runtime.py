@@ -26,7 +26,7 @@ from fsae_mbs.mbs.powertrain import (
     gear_ratio,
     lsd_capacity_nm,
 )
-from fsae_mbs.mbs.steering import rack_force_n, steering_wheel_torque_nm
+from fsae_mbs.mbs.steering import steering_wheel_torque_nm
 from fsae_mbs.mbs.tyre_force import WheelContact, WheelTyre
 from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.units import RPM
@@ -65,11 +65,13 @@ def channel_names() -> list[str]:
       (+ bump stop, - rebound stop), ``brake_torque`` (+ resisting forward spin),
       ``drive_torque`` (driveline torque on the wheel, + driving);
     - ``arb_torque_*_nm``: torque in the anti-roll torsion bar, ``arb_twist_*_deg`` its
-      twist; ``rack_travel_mm``: + towards the left; ``engine_torque_nm``: net crank
-      torque into the driveline; ``clutch_torque_nm``: torque the clutch passes from crank
-      to gearbox (+ when the engine drives); ``throttle``, ``brake``, ``clutch``,
+      twist; ``rack_travel_mm``: the rack's travel on the chassis, + towards the left (a
+      compliant steering gives way from p x steering-wheel angle); ``engine_torque_nm``:
+      net crank torque into the driveline; ``clutch_torque_nm``: torque the clutch passes
+      from crank to gearbox (+ when the engine drives); ``throttle``, ``brake``, ``clutch``,
       ``gear``, ``steering_wheel_deg``: the driver's inputs; ``steering_wheel_torque_nm``:
-      the torque the driver holds against the tie-rod forces (+ steering left).
+      the torque the driver holds against the tie-rod forces (+ steering left), from the
+      steering element's force on the rack.
     """
     names = [
         "time_s",
@@ -180,8 +182,6 @@ class ModelRuntime:
         self.rack_per_rad = vehicle.steering.rack_travel_per_steering_wheel_m_per_rad
         self.rack_limit = vehicle.steering.rack_travel_limit_m
         self.wheel_limit = vehicle.steering.steering_wheel_limit_rad
-        self.rack_force = 0.0
-        self._tierods = self._steered_tierods()
         self.inputs = DriverInputs()
         self.gear = 0
         self.shift_cut_until = -1.0
@@ -348,42 +348,22 @@ class ModelRuntime:
         self.lsd_torque = self._lsd_torque_next
 
     # -- parts of the step ---------------------------------------------------------
-    def _steered_tierods(self) -> list:
-        """(tie-rod object, inner marker, outer marker) of each steered corner."""
-        out = []
-        for item in self.model.corners:
-            if item.corner.steered:
-                link = item.link_objects["tierod"]
-                inner, outer = self.mbs.GetObjectParameter(link, "markerNumbers")
-                out.append((link, inner, outer))
-        return out
-
-    def _measure_rack_force(self) -> float:
-        """Tie-rod forces on the rack along the chassis y axis at the step start, N."""
-        mbs, forces, directions = self.mbs, [], []
-        for link, inner, outer in self._tierods:
-            a = mbs.GetMarkerOutput(inner, OV.Position)
-            b = mbs.GetMarkerOutput(outer, OV.Position)
-            d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
-            length = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-            directions.append([c / length for c in d])
-            forces.append(float(mbs.GetObjectOutput(link, OV.Force)))
-        return rack_force_n(forces, directions, self.chassis_axes[1])
-
     def _steer(self) -> None:
+        """The rack's target travel p theta for the step (the steering element's offset)."""
         wheel = min(max(self.inputs.steering_wheel_rad, -self.wheel_limit), self.wheel_limit)
-        if self._tierods:
-            self.rack_force = self._measure_rack_force()
         rack = min(max(wheel * self.rack_per_rad, -self.rack_limit), self.rack_limit)
-        if rack == self.rack:
+        if rack == self.rack or self.model.rack_connector is None:
             return
         self.rack = rack
-        for item in self.model.corners:
-            if item.corner.steered:
-                local = item.tierod_inner_local
-                self.mbs.SetMarkerParameter(
-                    item.tierod_inner_marker, "localPosition", [local[0], local[1] + rack, local[2]]
-                )
+        self.mbs.SetObjectParameter(self.model.rack_connector, "offset", rack)
+
+    def _rack_output(self) -> tuple[float, float]:
+        """Rack travel, m, and the steering element's force on it, N (0, 0 without a rack)."""
+        connector = self.model.rack_connector
+        if connector is None:
+            return 0.0, 0.0
+        travel = self.mbs.GetObjectOutput(connector, OV.Displacement)
+        return float(travel), float(self.mbs.GetObjectOutput(connector, OV.Force))
 
     def _tyre_linearisation(self, i, record, n):
         """Set the linear tyre spring along the road normal; return its damping (3)."""
@@ -619,9 +599,10 @@ class ModelRuntime:
         values += [tw * _DEG for tw in twists]
         inputs = self.inputs
         crank = self.spins[CRANK]
-        wheel_torque = steering_wheel_torque_nm(self.rack_force, self.rack_per_rad)
+        rack_travel, rack_force = self._rack_output()
+        wheel_torque = steering_wheel_torque_nm(rack_force, self.rack_per_rad)
         values += [
-            inputs.steering_wheel_rad * _DEG, wheel_torque, self.rack * 1e3, crank / RPM,
+            inputs.steering_wheel_rad * _DEG, wheel_torque, rack_travel * 1e3, crank / RPM,
             getattr(self, "engine_torque", 0.0), getattr(self, "clutch_torque", 0.0),
             float(self.gear), inputs.throttle, inputs.brake, inputs.clutch,
         ]  # fmt: skip

@@ -130,7 +130,7 @@ class Simulation:
             coordinates = np.zeros(mbs.systemData.ODE2Size())
         velocities = np.zeros(mbs.systemData.ODE2Size())
         v0 = settings.initial_speed_m_per_s
-        nodes = [model.chassis_node]
+        nodes = [model.chassis_node] + ([] if model.rack_node is None else [model.rack_node])
         for item in model.corners:
             nodes += [item.upright_node, item.rocker_node]
         for node in nodes:

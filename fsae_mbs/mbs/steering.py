@@ -1,35 +1,47 @@
-"""Steering forces: the rack force from the tie rods and the steering-wheel torque.
+"""Steering compliance and the steering-wheel torque: the laws of the model's rack.
 
-Scalar math, no Exudyn. The rack force ``F`` is the sum of the steered tie rods' forces on
-the rack along its axis (the chassis y axis, + towards the left). With the rack ratio
-``p`` (rack travel per steering-wheel angle, m/rad) and a rigid, frictionless column and
-pinion, the driver holds the torque ``-p F`` at the steering wheel (+ steering left, the
-sign of the steering-wheel angle): the tyres' aligning moments push the rack back towards
-straight ahead, and the driver holds against them.
+Scalar math, no Exudyn. The rack is a body sliding along the chassis y axis (+ towards the
+left) that carries the inner tie-rod points. The driver sets the steering-wheel angle
+``theta``; between the wheel and the rack the steering system (column, joints, pinion,
+rack mountings) has the torsional stiffness ``k`` at the steering wheel. With the rack
+ratio ``p`` (rack travel per steering-wheel angle, m/rad) it acts on the rack travel ``r``
+as a linear spring of rate ``k / p^2`` towards ``p theta``: the rack gives way under the
+tie-rod forces (compliance understeer). A rigid steering holds ``r = p theta`` exactly.
 
-The steering is rigid: the rack moves with the steering-wheel angle (compliance
-understeer is not modelled yet, see docs/model.md).
+Either way the element's force ``F`` on the rack's travel coordinate balances the tie-rod
+forces on the rack along its axis, and the driver holds the torque ``-p F`` at the steering
+wheel (+ steering left, the sign of the steering-wheel angle): the tyres' aligning moments
+push the rack back towards straight ahead, and the driver holds against them.
 """
 
 from __future__ import annotations
 
+import math
 
-def rack_force_n(tierod_forces_n, tierod_directions, rack_axis) -> float:
-    """Sum of the tie-rod forces on the rack along the rack axis, N.
+#: ASSUMED: damping ratio of the rack on the steering system's stiffness (friction and
+#: damping of the column and rack, lumped as viscous).
+RACK_DAMPING_RATIO = 0.3
+
+
+def rack_rate_n_per_m(torsional_stiffness_nm_per_rad: float, rack_per_rad: float) -> float:
+    """Rate of the steering system at the rack, k / p^2, N/m.
 
     Parameters
     ----------
-    tierod_forces_n : sequence of float
-        Tension of each steered tie rod, N (+ pulling its ends together).
-    tierod_directions : sequence of 3-vectors
-        Unit vector of each tie rod from its inner (rack) end to its outer end.
-    rack_axis : 3-vector
-        Unit rack axis (the chassis y axis).
+    torsional_stiffness_nm_per_rad : float
+        k, at the steering wheel, N m/rad.
+    rack_per_rad : float
+        p, rack travel per steering-wheel angle, m/rad.
     """
-    total = 0.0
-    for force, u in zip(tierod_forces_n, tierod_directions, strict=True):
-        total += force * (u[0] * rack_axis[0] + u[1] * rack_axis[1] + u[2] * rack_axis[2])
-    return total
+    if not (torsional_stiffness_nm_per_rad > 0.0 and rack_per_rad > 0.0):
+        raise ValueError("steering stiffness and rack ratio must be > 0")
+    return torsional_stiffness_nm_per_rad / rack_per_rad**2
+
+
+def rack_damping_n_s_per_m(rate_n_per_m: float, rack_mass_kg: float) -> float:
+    """Viscous damping of the rack's travel, ``2 zeta sqrt(k m)``, N s/m
+    (zeta = :data:`RACK_DAMPING_RATIO`)."""
+    return 2.0 * RACK_DAMPING_RATIO * math.sqrt(rate_n_per_m * rack_mass_kg)
 
 
 def steering_wheel_torque_nm(rack_force: float, rack_per_rad: float) -> float:
@@ -38,11 +50,17 @@ def steering_wheel_torque_nm(rack_force: float, rack_per_rad: float) -> float:
     Parameters
     ----------
     rack_force : float
-        :func:`rack_force_n`, N.
+        Force of the tie rods on the rack along its axis, N (+ towards the left): in the
+        model the force of the steering element on the rack's travel coordinate.
     rack_per_rad : float
         Rack travel per steering-wheel angle, m/rad.
     """
     return -rack_per_rad * rack_force
 
 
-__all__ = ["rack_force_n", "steering_wheel_torque_nm"]
+__all__ = [
+    "RACK_DAMPING_RATIO",
+    "rack_damping_n_s_per_m",
+    "rack_rate_n_per_m",
+    "steering_wheel_torque_nm",
+]

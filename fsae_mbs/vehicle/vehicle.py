@@ -257,11 +257,23 @@ class Steering:
         Largest rack displacement either way, m.
     steering_wheel_limit_rad : float
         Largest steering-wheel angle either way, rad.
+    torsional_stiffness_nm_per_rad : float or None
+        Torsional stiffness of the steering system (column, joints, pinion and rack
+        mountings) between the steering wheel and the rack, at the steering wheel, N m/rad:
+        the rack gives way by ``p T / k`` under a steering-wheel torque ``T`` (p the rack
+        travel per angle). None (or infinite): a rigid steering.
     """
 
     rack_travel_per_steering_wheel_m_per_rad: float
     rack_travel_limit_m: float
     steering_wheel_limit_rad: float
+    torsional_stiffness_nm_per_rad: float | None = None
+
+    @property
+    def rigid(self) -> bool:
+        """True without a finite torsional stiffness (the rack follows the wheel exactly)."""
+        k = self.torsional_stiffness_nm_per_rad
+        return k is None or math.isinf(k)
 
 
 @dataclass(frozen=True)

@@ -45,6 +45,6 @@ class SpeedHoldDriver:
         return self.reason
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def speed_hold():
     return SpeedHoldDriver

@@ -13,7 +13,7 @@ from fsae_mbs.vehicle import CORNERS, Hardpoint
 
 
 def test_bodies_add_up_to_vehicle_mass_properties(reference_vehicle):
-    """Chassis + rockers + uprights + wheel spin = the listed car (origin tensor
+    """Chassis + rockers + rack + uprights + wheel spin = the listed car (origin tensor
     converted by the loader to the centre of mass)."""
     corners = geometry.corners(reference_vehicle)
     masses = geometry.model_masses(reference_vehicle, corners)
@@ -24,9 +24,13 @@ def test_bodies_add_up_to_vehicle_mass_properties(reference_vehicle):
     np.testing.assert_allclose(total.inertia_kg_m2, mass.inertia_kg_m2, atol=1e-9)
     # docs/fsae_reference.md: about 40 / 185 / 195 kg m^2 about the centre of mass for the whole car
     assert np.diag(total.inertia_kg_m2) == pytest.approx([40.0, 185.0, 195.0], rel=0.01)
-    # the chassis is the sprung mass less the rockers
+    # the chassis is the sprung mass less the rockers and the steering rack
     sprung_mass, _, _ = reference_vehicle.sprung_mass_properties()
-    assert masses.chassis.mass_kg == pytest.approx(sprung_mass - 4 * geometry.ROCKER_MASS_KG)
+    others = 4 * geometry.ROCKER_MASS_KG + geometry.RACK_MASS_KG
+    assert masses.chassis.mass_kg == pytest.approx(sprung_mass - others)
+    # the rack sits midway between the front inner tie-rod points
+    inner = [c.points["tierod_inner"] for c in corners if c.steered]
+    np.testing.assert_allclose(masses.rack.centre_m, 0.5 * (inner[0] + inner[1]), atol=1e-12)
 
 
 def test_corners_in_order_with_unit_axes(reference_vehicle):

@@ -116,6 +116,13 @@ def _edit(path, old: str, new: str) -> None:
             "'five' is not a number",
         ),
         ("engine_torque.csv", "7500,55.0", "7500,nan", "row", "not a finite number"),
+        (
+            "vehicle.toml",
+            "torsional_stiffness_nm_per_rad = 800.0",
+            "torsional_stiffness_nm_per_rad = 0.0",
+            "steering.torsional_stiffness_nm_per_rad",
+            "must be positive",
+        ),
     ],
 )
 def test_bad_vehicle_file_names_file_key_and_problem(car_copy, file, old, new, key, problem):
@@ -127,6 +134,15 @@ def test_bad_vehicle_file_names_file_key_and_problem(car_copy, file, old, new, k
     assert problem in message
     if key is not None:
         assert key in message
+
+
+def test_steering_stiffness_is_read_and_its_absence_is_a_rigid_steering(car_copy):
+    # vehicle.toml [steering]: ASSUMED 800 N m/rad at the steering wheel
+    steering = load_vehicle(car_copy).steering
+    assert steering.torsional_stiffness_nm_per_rad == 800.0 and not steering.rigid
+    _edit(car_copy / "vehicle.toml", "torsional_stiffness_nm_per_rad = 800.0\n", "")
+    steering = load_vehicle(car_copy).steering
+    assert steering.torsional_stiffness_nm_per_rad is None and steering.rigid
 
 
 def test_missing_tyre_file_is_named(car_copy):
