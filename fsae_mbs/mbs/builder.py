@@ -134,6 +134,7 @@ class Model:
     spool: object = None
     differential: int = -1
     crank_load: int = -1
+    carrier_load: int = -1
     arb: dict = field(default_factory=dict)
     heave: dict = field(default_factory=dict)
     spin_locks: list = field(default_factory=list)
@@ -536,6 +537,10 @@ class _Builder:
         )
         model.crank_load = mbs.AddLoad(
             items.LoadCoordinate(markerNumber=model.drive_markers[CRANK], load=0.0)
+        )
+        # the driveline's losses against the carrier's drive (set each step)
+        model.carrier_load = mbs.AddLoad(
+            items.LoadCoordinate(markerNumber=model.drive_markers[CARRIER], load=0.0)
         )
 
     def lock_driveline(self) -> None:

@@ -19,12 +19,16 @@ from fsae_mbs.drivers.interface import DriverInputs
 from fsae_mbs.errors import SimulationError
 from fsae_mbs.mbs._exudyn import exu
 from fsae_mbs.mbs.builder import CARRIER, CRANK, SPIN_RL, SPIN_RR, Model
+from fsae_mbs.mbs.geometry import DRIVELINE_INERTIA_KG_M2
 from fsae_mbs.mbs.powertrain import (
     BrakeLaw,
     EngineLaw,
     clutch_capacity_nm,
+    crank_reaction_nm,
+    driveline_loss_nm,
     gear_ratio,
     lsd_capacity_nm,
+    rotor_gyroscopic_moment_nm,
 )
 from fsae_mbs.mbs.steering import steering_wheel_torque_nm
 from fsae_mbs.mbs.tyre_force import WheelContact, WheelTyre
@@ -67,8 +71,9 @@ def channel_names() -> list[str]:
     - ``arb_torque_*_nm``: torque in the anti-roll torsion bar, ``arb_twist_*_deg`` its
       twist; ``rack_travel_mm``: the rack's travel on the chassis, + towards the left (a
       compliant steering gives way from p x steering-wheel angle); ``engine_torque_nm``:
-      net crank torque into the driveline; ``clutch_torque_nm``: torque the clutch passes
-      from crank to gearbox (+ when the engine drives); ``throttle``, ``brake``, ``clutch``,
+      net engine torque on the crank (before the driveline's losses);
+      ``clutch_torque_nm``: torque the clutch passes from crank to gearbox (+ when the
+      engine drives); ``throttle``, ``brake``, ``clutch``,
       ``gear``, ``steering_wheel_deg``: the driver's inputs; ``steering_wheel_torque_nm``:
       the torque the driver holds against the tie-rod forces (+ steering left), from the
       steering element's force on the rack.
@@ -160,6 +165,7 @@ class ModelRuntime:
         self.engine = EngineLaw(vehicle.powertrain)
         self.brakes = BrakeLaw(vehicle.brakes, vehicle.setup.brake_balance_front)
         self.powertrain = vehicle.powertrain
+        self.crank_inertia = vehicle.powertrain.engine_inertia_kg_m2
         self.aero = vehicle.aero
         self.spin_inertia = vehicle.mass.wheel_spin_inertia_kg_m2
         chassis = model.masses.chassis
@@ -334,9 +340,10 @@ class ModelRuntime:
             self._set_coilovers()
         torque = list(self.aero_torque)
         if not self.static:
-            t_carrier = self._driveline(t, dt, self.spins)
+            about_y = self._driveline(t, dt, self.spins)
             yc = self.chassis_axes[1]
-            torque = [torque[k] - t_carrier * yc[k] for k in range(3)]
+            gyro = self._rotor_gyroscopic(yc)
+            torque = [torque[k] + about_y * yc[k] + gyro[k] for k in range(3)]
         self.mbs.SetLoadParameter(self.model.chassis_force, "loadVector", list(self.aero_force))
         self.mbs.SetLoadParameter(self.model.chassis_torque, "loadVector", torque)
 
@@ -481,7 +488,8 @@ class ModelRuntime:
         self.aero_torque = (my_c * yc[0], my_c * yc[1], my_c * yc[2])
 
     def _driveline(self, t, dt, spins) -> float:
-        """Set engine torque, clutch, gear ratio and LSD; return the torque into the carrier."""
+        """Set engine torque, clutch, gear ratio, losses and LSD; return the driveline's
+        reaction on the chassis about its y axis (wheel drive and crank acceleration)."""
         mbs, model, inputs = self.mbs, self.model, self.inputs
         crank = spins[CRANK]
         cut = t < self.shift_cut_until
@@ -509,8 +517,16 @@ class ModelRuntime:
             self.lsd_force = mbs.GetObjectOutput(model.lsd, OV.Force)
         else:
             self.lsd_force = 0.0
-        self.t_carrier = t_carrier
-        return t_carrier
+        loss = driveline_loss_nm(t_carrier, self.powertrain.driveline_efficiency)
+        mbs.SetLoadParameter(model.carrier_load, "load", -loss)
+        self.t_carrier = t_carrier - loss  # into the differential
+        return -self.t_carrier + crank_reaction_nm(engine_torque, self.clutch_torque)
+
+    def _rotor_gyroscopic(self, spin_axis) -> tuple[float, float, float]:
+        """Gyroscopic moment of the crank and carrier spinning about the chassis y axis."""
+        spins = self.spins
+        momentum = self.crank_inertia * spins[CRANK] + DRIVELINE_INERTIA_KG_M2 * spins[CARRIER]
+        return rotor_gyroscopic_moment_nm(self.state[0][3], spin_axis, momentum)
 
     # -- channels ------------------------------------------------------------------
     def chassis_motion(self):

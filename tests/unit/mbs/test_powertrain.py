@@ -10,21 +10,24 @@ from fsae_mbs.mbs.powertrain import (
     BrakeLaw,
     EngineLaw,
     clutch_capacity_nm,
+    crank_reaction_nm,
+    driveline_loss_nm,
     gear_ratio,
     lsd_capacity_nm,
+    rotor_gyroscopic_moment_nm,
 )
 from fsae_mbs.units import RPM
 
 
-def test_engine_torque_map_throttle_efficiency(reference_vehicle):
+def test_engine_torque_map_and_throttle(reference_vehicle):
     pt = reference_vehicle.powertrain
     law = EngineLaw(pt)
     # engine_torque.csv: 55 N m at 7500 rpm; 54.5 at 8000 -> 54.75 at 7750
     assert law.full_load_nm(7750 * RPM) == pytest.approx(54.75)
     assert law.full_load_nm(pt.torque_curve_rpm[3] * RPM) == pytest.approx(pt.torque_curve_nm[3])
-    # full throttle, mid-range: map times driveline efficiency (0.80)
-    assert law.torque_nm(7500 * RPM, 1.0) == pytest.approx(55.0 * 0.80)
-    # closed throttle: the drag torque (8 N m), no efficiency on a negative torque
+    # full throttle, mid-range: the whole map torque on the crank (losses on the wheel side)
+    assert law.torque_nm(7500 * RPM, 1.0) == pytest.approx(55.0)
+    # closed throttle: the drag torque (8 N m)
     assert law.torque_nm(7500 * RPM, 0.0) == pytest.approx(-8.0)
     assert law.torque_nm(7500 * RPM, 1.0, cut=True) == pytest.approx(-8.0)  # shift cut
 
@@ -34,7 +37,7 @@ def test_rev_limiter_and_idle_governor(reference_vehicle):
     law = EngineLaw(pt)
     assert law.torque_nm(pt.limiter_speed_rpm * RPM, 1.0) == pytest.approx(-0.0, abs=1e-12)
     below = law.torque_nm((pt.limiter_speed_rpm - 300) * RPM, 1.0)
-    assert below == pytest.approx(pt.full_load_torque_nm(pt.limiter_speed_rpm - 300) * 0.8)
+    assert below == pytest.approx(pt.full_load_torque_nm(pt.limiter_speed_rpm - 300))
     # below idle with the throttle shut the governor drives the crank
     assert law.torque_nm((pt.idle_speed_rpm - 100) * RPM, 0.0) > 0.0
 
@@ -60,3 +63,22 @@ def test_clutch_differential_ratios(reference_vehicle):
     c = lsd_capacity_nm(pt, 300.0) - pt.differential_preload_nm
     assert (150.0 + c) / (150.0 - c) == pytest.approx(pt.differential_bias_ratio)
     assert gear_ratio(pt, 1) == pytest.approx(1.60 * 2.50 * 3.50)
+
+
+def test_driveline_loss_takes_one_minus_efficiency_of_the_driving_torque():
+    # eta = 0.8: the wheels get 80 % of 500 N m at the carrier; overrun loses nothing
+    assert driveline_loss_nm(500.0, 0.8) == pytest.approx(100.0)
+    assert 500.0 - driveline_loss_nm(500.0, 0.8) == pytest.approx(0.8 * 500.0)
+    assert driveline_loss_nm(-200.0, 0.8) == 0.0
+
+
+def test_reactions_of_a_forward_turning_crank_on_the_chassis():
+    # J dw/dt = engine + clutch torque on the crank: 50 - 20 = 30 N m accelerating it
+    # forward (+y); the chassis gets -30 N m about y, nose up (ISO: + pitch is nose down)
+    assert crank_reaction_nm(50.0, -20.0) == pytest.approx(-30.0)
+    # left turn (yaw rate +z) with H = 0.05 kg m^2 x 1000 rad/s along +y: -Omega x H =
+    # +J w r about x, the car rolls to the right (out of the turn, as the lateral load)
+    mx, my, mz = rotor_gyroscopic_moment_nm((0.0, 0.0, 1.2), (0.0, 1.0, 0.0), 50.0)
+    assert (mx, my, mz) == pytest.approx((60.0, 0.0, 0.0))
+    # a pitch rate turns nothing: the spin axis stays where it is
+    assert rotor_gyroscopic_moment_nm((0.0, 0.7, 0.0), (0.0, 1.0, 0.0), 50.0) == (0.0, 0.0, 0.0)
