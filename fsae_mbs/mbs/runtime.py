@@ -507,6 +507,9 @@ class ModelRuntime:
         clutch_force = mbs.GetObjectOutput(model.clutch, OV.Force)
         self.clutch_torque = -clutch_force  # torque from the clutch on the crank, N m
         t_carrier = -clutch_force * ratio
+        loss = driveline_loss_nm(t_carrier, self.powertrain.driveline_efficiency)
+        mbs.SetLoadParameter(model.carrier_load, "load", -loss)
+        t_carrier -= loss  # into the differential
         if model.lsd is not None:
             # the clutch packs follow the input torque with a lag (ramp and pack build-up);
             # without it the explicit capacity update rings with the engine inertia
@@ -517,10 +520,8 @@ class ModelRuntime:
             self.lsd_force = mbs.GetObjectOutput(model.lsd, OV.Force)
         else:
             self.lsd_force = 0.0
-        loss = driveline_loss_nm(t_carrier, self.powertrain.driveline_efficiency)
-        mbs.SetLoadParameter(model.carrier_load, "load", -loss)
-        self.t_carrier = t_carrier - loss  # into the differential
-        return -self.t_carrier + crank_reaction_nm(engine_torque, self.clutch_torque)
+        self.t_carrier = t_carrier
+        return -t_carrier + crank_reaction_nm(engine_torque, self.clutch_torque)
 
     def _rotor_gyroscopic(self, spin_axis) -> tuple[float, float, float]:
         """Gyroscopic moment of the crank and carrier spinning about the chassis y axis."""
