@@ -19,14 +19,18 @@ from fsae_mbs.drivers.interface import DriverInputs
 from fsae_mbs.errors import SimulationError
 from fsae_mbs.mbs._exudyn import exu
 from fsae_mbs.mbs.builder import CARRIER, CRANK, SPIN_RL, SPIN_RR, Model
+from fsae_mbs.mbs.geometry import DRIVELINE_INERTIA_KG_M2
 from fsae_mbs.mbs.powertrain import (
     BrakeLaw,
     EngineLaw,
     clutch_capacity_nm,
+    crank_reaction_nm,
+    driveline_loss_nm,
     gear_ratio,
     lsd_capacity_nm,
+    rotor_gyroscopic_moment_nm,
 )
-from fsae_mbs.mbs.steering import rack_force_n, steering_wheel_torque_nm
+from fsae_mbs.mbs.steering import steering_wheel_torque_nm
 from fsae_mbs.mbs.tyre_force import WheelContact, WheelTyre
 from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.units import RPM
@@ -65,11 +69,14 @@ def channel_names() -> list[str]:
       (+ bump stop, - rebound stop), ``brake_torque`` (+ resisting forward spin),
       ``drive_torque`` (driveline torque on the wheel, + driving);
     - ``arb_torque_*_nm``: torque in the anti-roll torsion bar, ``arb_twist_*_deg`` its
-      twist; ``rack_travel_mm``: + towards the left; ``engine_torque_nm``: net crank
-      torque into the driveline; ``clutch_torque_nm``: torque the clutch passes from crank
-      to gearbox (+ when the engine drives); ``throttle``, ``brake``, ``clutch``,
+      twist; ``rack_travel_mm``: the rack's travel on the chassis, + towards the left (a
+      compliant steering gives way from p x steering-wheel angle); ``engine_torque_nm``:
+      net engine torque on the crank (before the driveline's losses);
+      ``clutch_torque_nm``: torque the clutch passes from crank to gearbox (+ when the
+      engine drives); ``throttle``, ``brake``, ``clutch``,
       ``gear``, ``steering_wheel_deg``: the driver's inputs; ``steering_wheel_torque_nm``:
-      the torque the driver holds against the tie-rod forces (+ steering left).
+      the torque the driver holds against the tie-rod forces (+ steering left), from the
+      steering element's force on the rack.
     """
     names = [
         "time_s",
@@ -158,6 +165,7 @@ class ModelRuntime:
         self.engine = EngineLaw(vehicle.powertrain)
         self.brakes = BrakeLaw(vehicle.brakes, vehicle.setup.brake_balance_front)
         self.powertrain = vehicle.powertrain
+        self.crank_inertia = vehicle.powertrain.engine_inertia_kg_m2
         self.aero = vehicle.aero
         self.spin_inertia = vehicle.mass.wheel_spin_inertia_kg_m2
         chassis = model.masses.chassis
@@ -180,8 +188,6 @@ class ModelRuntime:
         self.rack_per_rad = vehicle.steering.rack_travel_per_steering_wheel_m_per_rad
         self.rack_limit = vehicle.steering.rack_travel_limit_m
         self.wheel_limit = vehicle.steering.steering_wheel_limit_rad
-        self.rack_force = 0.0
-        self._tierods = self._steered_tierods()
         self.inputs = DriverInputs()
         self.gear = 0
         self.shift_cut_until = -1.0
@@ -334,9 +340,10 @@ class ModelRuntime:
             self._set_coilovers()
         torque = list(self.aero_torque)
         if not self.static:
-            t_carrier = self._driveline(t, dt, self.spins)
+            about_y = self._driveline(t, dt, self.spins)
             yc = self.chassis_axes[1]
-            torque = [torque[k] - t_carrier * yc[k] for k in range(3)]
+            gyro = self._rotor_gyroscopic(yc)
+            torque = [torque[k] + about_y * yc[k] + gyro[k] for k in range(3)]
         self.mbs.SetLoadParameter(self.model.chassis_force, "loadVector", list(self.aero_force))
         self.mbs.SetLoadParameter(self.model.chassis_torque, "loadVector", torque)
 
@@ -348,42 +355,22 @@ class ModelRuntime:
         self.lsd_torque = self._lsd_torque_next
 
     # -- parts of the step ---------------------------------------------------------
-    def _steered_tierods(self) -> list:
-        """(tie-rod object, inner marker, outer marker) of each steered corner."""
-        out = []
-        for item in self.model.corners:
-            if item.corner.steered:
-                link = item.link_objects["tierod"]
-                inner, outer = self.mbs.GetObjectParameter(link, "markerNumbers")
-                out.append((link, inner, outer))
-        return out
-
-    def _measure_rack_force(self) -> float:
-        """Tie-rod forces on the rack along the chassis y axis at the step start, N."""
-        mbs, forces, directions = self.mbs, [], []
-        for link, inner, outer in self._tierods:
-            a = mbs.GetMarkerOutput(inner, OV.Position)
-            b = mbs.GetMarkerOutput(outer, OV.Position)
-            d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
-            length = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-            directions.append([c / length for c in d])
-            forces.append(float(mbs.GetObjectOutput(link, OV.Force)))
-        return rack_force_n(forces, directions, self.chassis_axes[1])
-
     def _steer(self) -> None:
+        """The rack's target travel p theta for the step (the steering element's offset)."""
         wheel = min(max(self.inputs.steering_wheel_rad, -self.wheel_limit), self.wheel_limit)
-        if self._tierods:
-            self.rack_force = self._measure_rack_force()
         rack = min(max(wheel * self.rack_per_rad, -self.rack_limit), self.rack_limit)
-        if rack == self.rack:
+        if rack == self.rack or self.model.rack_connector is None:
             return
         self.rack = rack
-        for item in self.model.corners:
-            if item.corner.steered:
-                local = item.tierod_inner_local
-                self.mbs.SetMarkerParameter(
-                    item.tierod_inner_marker, "localPosition", [local[0], local[1] + rack, local[2]]
-                )
+        self.mbs.SetObjectParameter(self.model.rack_connector, "offset", rack)
+
+    def _rack_output(self) -> tuple[float, float]:
+        """Rack travel, m, and the steering element's force on it, N (0, 0 without a rack)."""
+        connector = self.model.rack_connector
+        if connector is None:
+            return 0.0, 0.0
+        travel = self.mbs.GetObjectOutput(connector, OV.Displacement)
+        return float(travel), float(self.mbs.GetObjectOutput(connector, OV.Force))
 
     def _tyre_linearisation(self, i, record, n):
         """Set the linear tyre spring along the road normal; return its damping (3)."""
@@ -503,7 +490,8 @@ class ModelRuntime:
         self.aero_torque = (my_c * yc[0], my_c * yc[1], my_c * yc[2])
 
     def _driveline(self, t, dt, spins) -> float:
-        """Set engine torque, clutch, gear ratio and LSD; return the torque into the carrier."""
+        """Set engine torque, clutch, gear ratio, losses and LSD; return the driveline's
+        reaction on the chassis about its y axis (wheel drive and crank acceleration)."""
         mbs, model, inputs = self.mbs, self.model, self.inputs
         crank = spins[CRANK]
         cut = t < self.shift_cut_until
@@ -521,6 +509,9 @@ class ModelRuntime:
         clutch_force = mbs.GetObjectOutput(model.clutch, OV.Force)
         self.clutch_torque = -clutch_force  # torque from the clutch on the crank, N m
         t_carrier = -clutch_force * ratio
+        loss = driveline_loss_nm(t_carrier, self.powertrain.driveline_efficiency)
+        mbs.SetLoadParameter(model.carrier_load, "load", -loss)
+        t_carrier -= loss  # into the differential
         if model.lsd is not None:
             # the clutch packs follow the input torque with a lag (ramp and pack build-up);
             # without it the explicit capacity update rings with the engine inertia
@@ -532,7 +523,13 @@ class ModelRuntime:
         else:
             self.lsd_force = 0.0
         self.t_carrier = t_carrier
-        return t_carrier
+        return -t_carrier + crank_reaction_nm(engine_torque, self.clutch_torque)
+
+    def _rotor_gyroscopic(self, spin_axis) -> tuple[float, float, float]:
+        """Gyroscopic moment of the crank and carrier spinning about the chassis y axis."""
+        spins = self.spins
+        momentum = self.crank_inertia * spins[CRANK] + DRIVELINE_INERTIA_KG_M2 * spins[CARRIER]
+        return rotor_gyroscopic_moment_nm(self.state[0][3], spin_axis, momentum)
 
     # -- channels ------------------------------------------------------------------
     def chassis_motion(self):
@@ -621,9 +618,10 @@ class ModelRuntime:
         values += [tw * _DEG for tw in twists]
         inputs = self.inputs
         crank = self.spins[CRANK]
-        wheel_torque = steering_wheel_torque_nm(self.rack_force, self.rack_per_rad)
+        rack_travel, rack_force = self._rack_output()
+        wheel_torque = steering_wheel_torque_nm(rack_force, self.rack_per_rad)
         values += [
-            inputs.steering_wheel_rad * _DEG, wheel_torque, self.rack * 1e3, crank / RPM,
+            inputs.steering_wheel_rad * _DEG, wheel_torque, rack_travel * 1e3, crank / RPM,
             getattr(self, "engine_torque", 0.0), getattr(self, "clutch_torque", 0.0),
             float(self.gear), inputs.throttle, inputs.brake, inputs.clutch,
         ]  # fmt: skip
