@@ -54,6 +54,11 @@ EVENTS = (
         "step-steer", "fsae_mbs.events.step_steer", "understeer gradient K_us at 50 km/h",
         inputs=(Input("tau_s", "ackermann", "tau_s"),),
     ),
+    EventEntry(
+        "constant-radius", "fsae_mbs.events.constant_radius",
+        "understeer gradient K_us on R = 15 m, speed rising (ISO 4138)",
+        inputs=(Input("tau_s", "ackermann", "tau_s"),),
+    ),
 )  # fmt: skip
 #: The events' names in run order (the CLI's choices).
 NAMES = tuple(entry.name for entry in EVENTS)

@@ -1,0 +1,183 @@
+"""What the understeer report runs for one set-up, and the numbers it draws from the runs.
+
+For each set-up: the Ackermann test (tau_s), the step-steer series at 50 km/h and the
+constant-radius test (the two K_us methods), and the constant-radius test once more on a
+copy of the car whose tyre has no camber sensitivity (the camber part of the understeer
+budget). The numbers are those of :mod:`fsae_mbs.report.understeer`; SI inside, units in
+the keys.
+
+The multibody model reads its tyre from ``vehicle.tyre_file`` (it parses the file at the
+start of each run), so the camber-free tyre is written as a property-file copy with the
+camber scalings LGAX, LGAY, LGAZ set to 0, and the car's ``tyre_file`` and ``tyre`` both
+point at it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from fsae_mbs.errors import InputError
+from fsae_mbs.report import understeer
+from fsae_mbs.units import KPH
+
+#: The report's runs, by key: (event name, whether the car is the camber-free copy).
+RUNS = {
+    "ackermann": ("ackermann", False),
+    "step-steer": ("step-steer", False),
+    "constant-radius": ("constant-radius", False),
+    "constant-radius-no-camber": ("constant-radius", True),
+}
+#: The camber scalings of PAC2002 (MF 6.1 files name the first two LKYC, LKZC).
+CAMBER_SCALINGS = ("LGAX", "LGAY", "LGAZ", "LKYC", "LKZC", "LKYG", "LKZG")
+#: The steering in the model is rigid (no steering or joint compliance): its part is 0.
+COMPLIANCE_STEER_RAD_PER_G = 0.0
+
+
+@dataclass
+class SetupRuns:
+    """One set-up's runs (Outcomes by :data:`RUNS` key) and its report numbers."""
+
+    label: str
+    vehicle: object
+    outcomes: dict = field(default_factory=dict)
+    numbers: dict = field(default_factory=dict)
+    wall_time_s: float = 0.0
+
+
+def camber_free_tyre_file(vehicle, folder: Path) -> Path:
+    """A copy of the car's tyre property file with its camber scalings set to 0.
+
+    Raises
+    ------
+    InputError
+        When the file has none of the camber scalings (naming the file).
+    """
+    source = Path(vehicle.tyre_file)
+    pattern = re.compile(rf"^(\s*(?:{'|'.join(CAMBER_SCALINGS)})\s*=\s*)([^\s$!]+)", re.I | re.M)
+    text, count = pattern.subn(r"\g<1>0", source.read_text())
+    if count == 0:
+        raise InputError("no camber scaling (LGAX/LGAY/LGAZ) to set to 0", file=source)
+    target = Path(folder) / f"{source.stem}_no_camber{source.suffix}"
+    target.write_text(text)
+    return target
+
+
+def without_camber(vehicle, folder: Path):
+    """The car on a tyre without camber sensitivity (file and object; see the module doc)."""
+    from fsae_mbs.tyre import Pac2002Tyre
+
+    path = camber_free_tyre_file(vehicle, folder)
+    return dataclasses.replace(vehicle, tyre_file=path, tyre=Pac2002Tyre.from_tir(path))
+
+
+def run_setup(vehicle, label: str | None = None, *, quick=False, backend=None,
+              progress: Callable[[str], None] | None = None) -> SetupRuns:  # fmt: skip
+    """Every run of the report for one set-up, and its numbers.
+
+    ``backend``: the events' backend (None: the full model).
+    """
+    from fsae_mbs.events.registry import run_event
+
+    progress = progress or (lambda message: None)
+    result = SetupRuns(label or vehicle.setup.name, vehicle)
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="fsae_mbs_report_") as folder:
+        cars = {False: vehicle, True: without_camber(vehicle, Path(folder))}
+        tau_s = None
+        for key, (event, camber_free) in RUNS.items():
+            progress(f"{result.label}: {key} ...")
+            options = dict(quick=quick, backend=backend, progress=progress)
+            if event != "ackermann":
+                options["tau_s"] = tau_s
+            outcome = run_event(event, cars[camber_free], **options)
+            result.outcomes[key] = outcome
+            if key == "ackermann":
+                tau_s = outcome.summary.get("tau_s")
+    result.wall_time_s = time.perf_counter() - started
+    result.numbers = setup_numbers(vehicle, result.outcomes)
+    result.numbers["wall_time_s"] = result.wall_time_s
+    return result
+
+
+def rack_only_steer_deg(vehicle, points) -> np.ndarray | None:
+    """The front road-wheel angle (mean of both) the rack alone gives at each point's rack
+    travel, deg: the kinematics at design ride height. None without rack channels or a
+    steered front axle."""
+    from fsae_mbs.kinematics import sweep_steer_axle
+
+    rack_mm = understeer.column(points, "rack_mm")
+    if rack_mm is None or not getattr(vehicle.front, "steered", False):
+        return None
+    table = np.linspace(rack_mm.min() - 1.0, rack_mm.max() + 1.0, 25)
+    sweep = sweep_steer_axle(vehicle, table * 1e-3)
+    return np.interp(rack_mm, table, sweep["road_wheel_angle_deg"])
+
+
+def setup_numbers(vehicle, outcomes: dict) -> dict:
+    """The report's numbers of one set-up from its outcomes (see :data:`RUNS`)."""
+    wheelbase = vehicle.wheelbase_m
+    ackermann = outcomes["ackermann"].summary
+    tau_s = ackermann.get("tau_s")
+    numbers = {
+        "setup": vehicle.setup.name,
+        "wheelbase_m": wheelbase,
+        "tau_s": tau_s,
+        "status": {key: outcome.status.value for key, outcome in outcomes.items()},
+        "reasons": {key: outcome.reason for key, outcome in outcomes.items()},
+    }
+    methods = {}
+    for key in ("step-steer", "constant-radius", "constant-radius-no-camber"):
+        points = outcomes[key].summary.get("points") or []
+        rack_only = rack_only_steer_deg(vehicle, points) if key != "step-steer" else None
+        gradients = understeer.point_gradients(points, wheelbase, tau_s, rack_only)
+        gradients["max_lat_acc_g"] = outcomes[key].summary.get("max_lat_acc_g")
+        gradients["points"] = len(points)
+        methods[key] = gradients
+    numbers["step_steer"] = methods["step-steer"]
+    numbers["step_steer"]["speed_kph"] = _step_speed_kph(outcomes["step-steer"])
+    numbers["constant_radius"] = methods["constant-radius"]
+    numbers["constant_radius"]["radius_m"] = outcomes["constant-radius"].summary.get("radius_m")
+    numbers["constant_radius_no_camber"] = methods["constant-radius-no-camber"]
+    step, circle = numbers["step_steer"], numbers["constant_radius"]
+    if step["k_us_rad_per_g"] is not None and circle["k_us_rad_per_g"] is not None:
+        numbers["agreement"] = understeer.agreement(circle, step)
+    for name in ("step_steer", "constant_radius"):
+        k_us = numbers[name]["k_us_rad_per_g"]
+        if k_us is not None:
+            numbers[name]["speed"] = understeer.characteristic_speed(k_us, wheelbase)
+    numbers["budget"] = budget(numbers)
+    return numbers
+
+
+def _step_speed_kph(outcome) -> float | None:
+    speed = outcome.summary.get("fit_speed_kph")
+    if speed is None:
+        points = outcome.summary.get("points") or []
+        speed = float(np.mean([p["speed_kph"] for p in points])) if points else None
+    return speed
+
+
+def budget(numbers: dict) -> dict | None:
+    """The understeer budget of the constant-radius K_us (see
+    :func:`understeer.understeer_budget`); None when a part is missing."""
+    circle, free = numbers["constant_radius"], numbers["constant_radius_no_camber"]
+    needed = (circle["k_us_rad_per_g"], free["k_us_rad_per_g"],
+              free["slip_difference_gradient_rad_per_g"], circle["roll_steer_gradient_rad_per_g"])  # fmt: skip
+    if any(value is None for value in needed):
+        return None
+    return understeer.understeer_budget(*needed, compliance_rad_per_g=COMPLIANCE_STEER_RAD_PER_G)
+
+
+def measured_yaw_rate_gain(points, tau_s: float):
+    """(speed m/s, r / delta 1/s) of steady points (delta = tau_s x steering-wheel angle)."""
+    speed = understeer.column(points, "speed_kph") * KPH
+    steer = tau_s * np.radians(understeer.column(points, "steering_wheel_deg"))
+    return speed, np.radians(understeer.column(points, "yaw_rate_deg_per_s")) / steer
