@@ -21,6 +21,7 @@ SUBCOMMAND_MODULES = (
     "fsae_mbs.mbs.cli",
     "fsae_mbs.events.cli",
     "fsae_mbs.reduced.cli",
+    "fsae_mbs.report.cli",
 )
 
 
