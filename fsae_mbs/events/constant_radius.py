@@ -94,28 +94,41 @@ class ConstantRadiusTest:
 
     def tuning(self) -> DriverTuning:
         """The drivers' tuning with the speed reference ramping at the procedure's rate."""
-        return DriverTuning(speed=SpeedControllerTuning(reference_rate_m_per_s2=self.ramp_rate_m_per_s2))
+        return DriverTuning(
+            speed=SpeedControllerTuning(reference_rate_m_per_s2=self.ramp_rate_m_per_s2)
+        )
 
     def event(self, vehicle) -> Event:
         start, end = self.start_speed_kph * KPH, self.end_speed_kph * KPH
         gear = self.gear or select_gear(vehicle.powertrain, end, max_fraction=0.95)
         held = dict(steering=Machine(), clutch=Constant(0.0), gear=Constant(gear))
         settle = MiniEvent(
-            "settle", (time_over(self.settle_s),), throttle=Machine(start), brake=Machine(start),
-            **held, max_duration_s=self.settle_s + 1.0,
-        )  # fmt: skip
+            "settle",
+            (time_over(self.settle_s),),
+            throttle=Machine(start),
+            brake=Machine(start),
+            **held,
+            max_duration_s=self.settle_s + 1.0,
+        )
         ramp = MiniEvent(
-            "ramp", (EndCondition("speed_m_per_s", ">", end),), throttle=Machine(end),
-            brake=Machine(end), **held, max_duration_s=self.ramp_time_s + 5.0,
-        )  # fmt: skip
+            "ramp",
+            (EndCondition("speed_m_per_s", ">", end),),
+            throttle=Machine(end),
+            brake=Machine(end),
+            **held,
+            max_duration_s=self.ramp_time_s + 5.0,
+        )
         return Event(
-            "constant-radius", (settle, ramp), path=self.path(),
+            "constant-radius",
+            (settle, ramp),
+            path=self.path(),
             aborts=(LeftPathAbort(self.max_offset_m), SpinAbort(self.max_side_slip_deg)),
-            initial_speed_m_per_s=start, initial_gear=gear,
+            initial_speed_m_per_s=start,
+            initial_gear=gear,
             road=Road(friction_scale=road_friction(self, vehicle)),
             description=f"R = {self.radius_m:g} m, speed rising at "
             f"{self.ramp_rate_m_per_s2:g} m/s^2 from {self.start_speed_kph:g} km/h",
-        )  # fmt: skip
+        )
 
 
 def run(

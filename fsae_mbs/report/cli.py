@@ -17,23 +17,32 @@ def register(subparsers) -> None:
     report = subparsers.add_parser("report", help="engineering reports (understeer gradient)")
     kinds = report.add_subparsers(dest="report", required=True, metavar="REPORT")
     understeer = kinds.add_parser(
-        "understeer", help="understeer-gradient report of one or more set-ups",
+        "understeer",
+        help="understeer-gradient report of one or more set-ups",
         description="Run the Ackermann test, the step-steer series (50 km/h) and the "
         "constant-radius test (R = 15 m, ISO 4138) per set-up on the full model; write "
         "report.html, report.pdf, understeer.csv and understeer.json into OUT.",
-    )  # fmt: skip
+    )
     understeer.add_argument("vehicle_dir", metavar="VEHICLE_DIR", help="vehicle folder")
     understeer.add_argument(
-        "--setup", metavar="FILE", action="append", default=[],
+        "--setup",
+        metavar="FILE",
+        action="append",
+        default=[],
         help="set-up file; repeat to compare (default: the baseline); the first is the reference",
-    )  # fmt: skip
+    )
     understeer.add_argument("--study", metavar="DIR", help="a set-up study's store (not yet)")
-    understeer.add_argument("--out", metavar="DIR", default="understeer_report", help="output folder")
+    understeer.add_argument(
+        "--out", metavar="DIR", default="understeer_report", help="output folder"
+    )
     understeer.add_argument("--quick", action="store_true", help="shorter event variants (checks)")
     understeer.add_argument(
-        "--road-friction", type=float, default=None, metavar="SCALE",
+        "--road-friction",
+        type=float,
+        default=None,
+        metavar="SCALE",
         help="road friction scale of the tyre (default: the vehicle's [road])",
-    )  # fmt: skip
+    )
     understeer.add_argument("--figures", metavar="DIR", help="also write each figure as PNG here")
     understeer.set_defaults(handler=run_understeer)
 
@@ -47,8 +56,9 @@ def run_understeer(args: argparse.Namespace) -> int:
     if args.study:
         raise InputError(
             "reporting from a study's store is not available yet: pass the set-ups with "
-            "--setup FILE (repeatable)", key="--study",
-        )  # fmt: skip
+            "--setup FILE (repeatable)",
+            key="--study",
+        )
     setups = [load_setup(path) for path in args.setup] or [None]
     runs = []
     for setup in setups:
@@ -58,8 +68,10 @@ def run_understeer(args: argparse.Namespace) -> int:
     files = understeer_report.write(runs, args.out, quick=args.quick, figures_folder=args.figures)
     for run in runs:
         circle, step = run.numbers["constant_radius"], run.numbers["step_steer"]
-        print(f"{run.label}: K_us constant radius {_fmt(circle['k_us_rad_per_g'])} rad/g, "
-              f"step-steer {_fmt(step['k_us_rad_per_g'])} rad/g ({run.wall_time_s:.0f} s)")  # fmt: skip
+        print(
+            f"{run.label}: K_us constant radius {_fmt(circle['k_us_rad_per_g'])} rad/g, "
+            f"step-steer {_fmt(step['k_us_rad_per_g'])} rad/g ({run.wall_time_s:.0f} s)"
+        )
     for path in files.values():
         print(f"wrote {path}")
     return 0

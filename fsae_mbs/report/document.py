@@ -90,8 +90,10 @@ def html_text(document: Document) -> str:
             "<tr>" + "".join(f"<td>{escape(cell)}</td>" for cell in row) + "</tr>"
             for row in table.rows
         )
-        parts.append(f"<table><caption>{escape(table.caption)}</caption>"
-                     f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")  # fmt: skip
+        parts.append(
+            f"<table><caption>{escape(table.caption)}</caption>"
+            f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+        )
     parts.append("<h2>Figures</h2>")
     for number, figure in enumerate(document.figures, 1):
         data = base64.b64encode(figure.png).decode("ascii")

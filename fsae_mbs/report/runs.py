@@ -78,8 +78,14 @@ def without_camber(vehicle, folder: Path):
     return dataclasses.replace(vehicle, tyre_file=path, tyre=Pac2002Tyre.from_tir(path))
 
 
-def run_setup(vehicle, label: str | None = None, *, quick=False, backend=None,
-              progress: Callable[[str], None] | None = None) -> SetupRuns:  # fmt: skip
+def run_setup(
+    vehicle,
+    label: str | None = None,
+    *,
+    quick=False,
+    backend=None,
+    progress: Callable[[str], None] | None = None,
+) -> SetupRuns:
     """Every run of the report for one set-up, and its numbers.
 
     ``backend``: the events' backend (None: the full model).
@@ -169,8 +175,12 @@ def budget(numbers: dict) -> dict | None:
     """The understeer budget of the constant-radius K_us (see
     :func:`understeer.understeer_budget`); None when a part is missing."""
     circle, free = numbers["constant_radius"], numbers["constant_radius_no_camber"]
-    needed = (circle["k_us_rad_per_g"], free["k_us_rad_per_g"],
-              free["slip_difference_gradient_rad_per_g"], circle["roll_steer_gradient_rad_per_g"])  # fmt: skip
+    needed = (
+        circle["k_us_rad_per_g"],
+        free["k_us_rad_per_g"],
+        free["slip_difference_gradient_rad_per_g"],
+        circle["roll_steer_gradient_rad_per_g"],
+    )
     if any(value is None for value in needed):
         return None
     return understeer.understeer_budget(*needed, compliance_rad_per_g=COMPLIANCE_STEER_RAD_PER_G)

@@ -55,15 +55,28 @@ class Slope:
     def scaled(self, factor: float) -> Slope:
         """The same line with y in other units (y x ``factor``)."""
         low, high = sorted((self.low * factor, self.high * factor))
-        return Slope(self.value * factor, self.intercept * factor, abs(self.stderr * factor),
-                     low, high, self.points, self.r_squared, self.confidence)  # fmt: skip
+        return Slope(
+            self.value * factor,
+            self.intercept * factor,
+            abs(self.stderr * factor),
+            low,
+            high,
+            self.points,
+            self.r_squared,
+            self.confidence,
+        )
 
     def as_dict(self) -> dict:
         return {
-            "value": self.value, "intercept": self.intercept, "stderr": self.stderr,
-            "low": self.low, "high": self.high, "points": self.points,
-            "r_squared": self.r_squared, "confidence": self.confidence,
-        }  # fmt: skip
+            "value": self.value,
+            "intercept": self.intercept,
+            "stderr": self.stderr,
+            "low": self.low,
+            "high": self.high,
+            "points": self.points,
+            "r_squared": self.r_squared,
+            "confidence": self.confidence,
+        }
 
 
 def fit_slope(x, y, confidence: float = 0.95) -> Slope:
@@ -84,13 +97,26 @@ def fit_slope(x, y, confidence: float = 0.95) -> Slope:
         half = stats.t.ppf(0.5 + 0.5 * confidence, x.size - 2) * fit.stderr
     else:
         half = math.nan
-    return Slope(float(fit.slope), float(fit.intercept), float(fit.stderr),
-                 float(fit.slope - half), float(fit.slope + half), int(x.size),
-                 float(fit.rvalue**2), confidence)  # fmt: skip
+    return Slope(
+        float(fit.slope),
+        float(fit.intercept),
+        float(fit.stderr),
+        float(fit.slope - half),
+        float(fit.slope + half),
+        int(x.size),
+        float(fit.rvalue**2),
+        confidence,
+    )
 
 
-def linear_range(x, y, start_x: float = 0.3, relative_tolerance: float = 0.1,
-                 absolute_tolerance: float = math.radians(0.05), min_points: int = 3) -> np.ndarray:  # fmt: skip
+def linear_range(
+    x,
+    y,
+    start_x: float = 0.3,
+    relative_tolerance: float = 0.1,
+    absolute_tolerance: float = math.radians(0.05),
+    min_points: int = 3,
+) -> np.ndarray:
     """Mask of the points (ordered by ``x``) on the straight part of ``y(x)``.
 
     The line is first fitted to the points with ``x <= start_x`` (at least ``min_points``);
@@ -170,8 +196,9 @@ def _optional_slope(x, y, scale: float = 1.0):
     return None if y is None else fit_slope(x, y).scaled(scale)
 
 
-def point_gradients(points: Sequence[Mapping], wheelbase_m: float, tau_s: float,
-                    rack_only_steer_deg=None) -> dict:  # fmt: skip
+def point_gradients(
+    points: Sequence[Mapping], wheelbase_m: float, tau_s: float, rack_only_steer_deg=None
+) -> dict:
     """Every gradient of a set of steady points over its linear range.
 
     Parameters
@@ -197,12 +224,23 @@ def point_gradients(points: Sequence[Mapping], wheelbase_m: float, tau_s: float,
         ``roll_steer_gradient_rad_per_g`` (d(delta_rear - delta_front,roll) / d(a_y/g)),
         ``lltd_front``, ``mean_speed_kph``; None where the points cannot give one.
     """
-    keys = ("k_us_rad_per_g", "k_us_low_rad_per_g", "k_us_high_rad_per_g",
-            "k_us_stderr_rad_per_g", "k_us_fit", "linear_limit_g", "linear_points",
-            "steer_gradient_rad_per_g", "steering_wheel_gradient_deg_per_g",
-            "beta_gradient_deg_per_g", "roll_gradient_deg_per_g",
-            "slip_difference_gradient_rad_per_g", "roll_steer_gradient_rad_per_g",
-            "lltd_front", "mean_speed_kph")  # fmt: skip
+    keys = (
+        "k_us_rad_per_g",
+        "k_us_low_rad_per_g",
+        "k_us_high_rad_per_g",
+        "k_us_stderr_rad_per_g",
+        "k_us_fit",
+        "linear_limit_g",
+        "linear_points",
+        "steer_gradient_rad_per_g",
+        "steering_wheel_gradient_deg_per_g",
+        "beta_gradient_deg_per_g",
+        "roll_gradient_deg_per_g",
+        "slip_difference_gradient_rad_per_g",
+        "roll_steer_gradient_rad_per_g",
+        "lltd_front",
+        "mean_speed_kph",
+    )
     result = dict.fromkeys(keys)
     points = [p for p in points if abs(p["lat_acc_g"]) > 1e-6 and p["speed_kph"] > 0.0]
     if len(points) < 3:
@@ -214,16 +252,22 @@ def point_gradients(points: Sequence[Mapping], wheelbase_m: float, tau_s: float,
     x = ay[linear]
     k_us = fit_slope(x, under[linear])
     result.update(
-        k_us_rad_per_g=k_us.value, k_us_low_rad_per_g=k_us.low, k_us_high_rad_per_g=k_us.high,
-        k_us_stderr_rad_per_g=k_us.stderr, k_us_fit=k_us.as_dict(),
-        linear_limit_g=float(x.max()), linear_points=int(linear.sum()),
+        k_us_rad_per_g=k_us.value,
+        k_us_low_rad_per_g=k_us.low,
+        k_us_high_rad_per_g=k_us.high,
+        k_us_stderr_rad_per_g=k_us.stderr,
+        k_us_fit=k_us.as_dict(),
+        linear_limit_g=float(x.max()),
+        linear_points=int(linear.sum()),
         mean_speed_kph=float(np.mean(column(inside, "speed_kph"))),
-    )  # fmt: skip
+    )
     wheel = column(inside, "steering_wheel_deg")
     result["steer_gradient_rad_per_g"] = fit_slope(x, tau_s * np.radians(wheel)).value
     result["steering_wheel_gradient_deg_per_g"] = fit_slope(x, wheel).value
-    for key, name in (("beta_gradient_deg_per_g", "side_slip_deg"),
-                      ("roll_gradient_deg_per_g", "roll_deg")):  # fmt: skip
+    for key, name in (
+        ("beta_gradient_deg_per_g", "side_slip_deg"),
+        ("roll_gradient_deg_per_g", "roll_deg"),
+    ):
         values = column(inside, name)
         result[key] = None if values is None else fit_slope(x, values).value
     slips = axle_slip_angles_deg(inside)
@@ -289,9 +333,13 @@ def agreement(a: Mapping, b: Mapping) -> dict:
     }
 
 
-def understeer_budget(total_rad_per_g: float, without_camber_rad_per_g: float,
-                      slip_gradient_without_camber_rad_per_g: float,
-                      roll_steer_rad_per_g: float, compliance_rad_per_g: float = 0.0) -> dict:  # fmt: skip
+def understeer_budget(
+    total_rad_per_g: float,
+    without_camber_rad_per_g: float,
+    slip_gradient_without_camber_rad_per_g: float,
+    roll_steer_rad_per_g: float,
+    compliance_rad_per_g: float = 0.0,
+) -> dict:
     """K_us split into its contributions, rad/g.
 
     - camber: the total minus the total of the rerun without the tyre's camber sensitivity;
@@ -311,6 +359,9 @@ def understeer_budget(total_rad_per_g: float, without_camber_rad_per_g: float,
         "compliance_steer": compliance_rad_per_g,
     }
     residual = total_rad_per_g - sum(parts.values())
-    return {"total_rad_per_g": total_rad_per_g, "parts_rad_per_g": parts,
-            "residual_rad_per_g": residual,
-            "residual_fraction": residual / total_rad_per_g if total_rad_per_g else None}  # fmt: skip
+    return {
+        "total_rad_per_g": total_rad_per_g,
+        "parts_rad_per_g": parts,
+        "residual_rad_per_g": residual,
+        "residual_fraction": residual / total_rad_per_g if total_rad_per_g else None,
+    }

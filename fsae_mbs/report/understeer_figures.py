@@ -1,7 +1,7 @@
 """The understeer report's figures: each function takes the set-ups' runs (overlaid, one
 colour per set-up) and returns ``(name, figure, caption)``; the caption says what a
-reviewer needs without the text. Degrees, g and km/h at this edge; ISO 8855 signs (a left
-turn: a_y, steer, side-slip > 0 where the car points inwards... see each caption).
+reviewer needs without the text. Degrees, g and km/h at this edge; ISO 8855 signs (the
+tests turn left: a_y and steer > 0).
 """
 
 from __future__ import annotations
@@ -38,6 +38,12 @@ def _panels(columns: int, height: float = 4.2):
     return figure, axes[0]
 
 
+def _legend(axis, **options) -> None:
+    """A legend, where the panel has labelled lines (a model without a channel has none)."""
+    if axis.get_legend_handles_labels()[0]:
+        axis.legend(**options)
+
+
 def _fit_line(axis, x_max: float, slope: float, intercept: float, colour: str, label=None):
     line = np.linspace(0.0, x_max, 20)
     axis.plot(line, intercept + slope * line, "-", color=colour, lw=1.2, label=label)
@@ -54,30 +60,58 @@ def steer_figure(runs) -> tuple:
                 continue
             ay = understeer.column(points, "lat_acc_g")
             steer = tau_s * understeer.column(points, "steering_wheel_deg")
-            axis.plot(ay, steer, MARKERS[index % 7], color=colour, ms=4, mfc="none",
-                      label=f"{run.label}: steady states")  # fmt: skip
+            axis.plot(
+                ay,
+                steer,
+                MARKERS[index % 7],
+                color=colour,
+                ms=4,
+                mfc="none",
+                label=f"{run.label}: steady states",
+            )
             if method["k_us_rad_per_g"] is None:
                 continue
             fit = _steer_fit(points, method, tau_s)
-            _fit_line(axis, method["linear_limit_g"], fit.value, fit.intercept, colour,
-                      f"{run.label}: linear fit")  # fmt: skip
+            _fit_line(
+                axis,
+                method["linear_limit_g"],
+                fit.value,
+                fit.intercept,
+                colour,
+                f"{run.label}: linear fit",
+            )
             axis.axvline(method["linear_limit_g"], color=colour, ls=":", lw=1.0)
         radius = run.numbers["constant_radius"].get("radius_m")
         if radius and index == 0:
-            circle.axhline(math.degrees(wheelbase / radius), color="0.4", ls="--",
-                           label=f"Ackermann steer l/R ({radius:g} m)")  # fmt: skip
+            circle.axhline(
+                math.degrees(wheelbase / radius),
+                color="0.4",
+                ls="--",
+                label=f"Ackermann steer l/R ({radius:g} m)",
+            )
         speed = run.numbers["step_steer"].get("speed_kph")
         if speed and index == 0:
             line = np.linspace(0.0, step.get_xlim()[1] if step.lines else 1.0, 20)
             ackermann = np.degrees(wheelbase * line * G / (speed * KPH) ** 2)
-            step.plot(line, ackermann, "--", color="0.4",
-                      label=f"Ackermann steer l a_y/v^2 ({speed:.0f} km/h)")  # fmt: skip
-    circle.set(title="Constant radius, speed rising (ISO 4138)", xlabel="lateral acceleration a_y/g [-]",
-               ylabel="steer angle tau_s x steering-wheel angle [deg]")  # fmt: skip
-    step.set(title="Step-steer series at constant speed", xlabel="lateral acceleration a_y/g [-]",
-             ylabel="steer angle tau_s x steering-wheel angle [deg]")  # fmt: skip
+            step.plot(
+                line,
+                ackermann,
+                "--",
+                color="0.4",
+                label=f"Ackermann steer l a_y/v^2 ({speed:.0f} km/h)",
+            )
+    circle.set(
+        title="Constant radius, speed rising (ISO 4138)",
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="steer angle tau_s x steering-wheel angle [deg]",
+    )
+    step.set(
+        title="Step-steer series at constant speed",
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="steer angle tau_s x steering-wheel angle [deg]",
+    )
     for axis in (circle, step):
-        axis.legend(fontsize=7, loc="upper left")
+        _legend(axis, fontsize=7, loc="upper left")
     figure.tight_layout()
     caption = (
         "Steer angle (steering-wheel angle x the steering ratio tau_s of the Ackermann test) "
@@ -105,13 +139,20 @@ def steering_wheel_figure(runs) -> tuple:
         for key, style in (("constant-radius", "-"), ("step-steer", "--")):
             points = _points(run, key)
             if points:
-                axis.plot(understeer.column(points, "lat_acc_g"),
-                          understeer.column(points, "steering_wheel_deg"),
-                          style + MARKERS[index % 7], color=_colour(index), ms=3,
-                          label=f"{run.label}: {key}")  # fmt: skip
-    axis.set(xlabel="lateral acceleration a_y/g [-]", ylabel="steering-wheel angle [deg]",
-             title="Steering-wheel angle")  # fmt: skip
-    axis.legend(fontsize=8)
+                axis.plot(
+                    understeer.column(points, "lat_acc_g"),
+                    understeer.column(points, "steering_wheel_deg"),
+                    style + MARKERS[index % 7],
+                    color=_colour(index),
+                    ms=3,
+                    label=f"{run.label}: {key}",
+                )
+    axis.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="steering-wheel angle [deg]",
+        title="Steering-wheel angle",
+    )
+    _legend(axis, fontsize=8)
     figure.tight_layout()
     caption = (
         "Steering-wheel angle of the steady states against lateral acceleration: solid, the "
@@ -129,21 +170,36 @@ def slip_and_roll_figure(runs) -> tuple:
         for key, style in (("constant-radius", "-"), ("step-steer", "--")):
             points = _points(run, key)
             if points:
-                slip.plot(understeer.column(points, "lat_acc_g"),
-                          understeer.column(points, "side_slip_deg"), style, color=colour,
-                          label=f"{run.label}: {key}")  # fmt: skip
+                slip.plot(
+                    understeer.column(points, "lat_acc_g"),
+                    understeer.column(points, "side_slip_deg"),
+                    style,
+                    color=colour,
+                    label=f"{run.label}: {key}",
+                )
         points = _points(run, "constant-radius")
         values = understeer.column(points, "roll_deg") if points else None
         if values is not None:
             gradient = run.numbers["constant_radius"]["roll_gradient_deg_per_g"]
-            roll.plot(understeer.column(points, "lat_acc_g"), values, "-", color=colour,
-                      label=f"{run.label}: {gradient:.2f} deg/g")  # fmt: skip
-    slip.set(xlabel="lateral acceleration a_y/g [-]", ylabel="side-slip angle beta [deg]",
-             title="Side-slip at the centre of mass")  # fmt: skip
-    roll.set(xlabel="lateral acceleration a_y/g [-]", ylabel="chassis roll [deg]",
-             title="Roll (constant-radius test)")  # fmt: skip
+            roll.plot(
+                understeer.column(points, "lat_acc_g"),
+                values,
+                "-",
+                color=colour,
+                label=f"{run.label}: {gradient:.2f} deg/g",
+            )
+    slip.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="side-slip angle beta [deg]",
+        title="Side-slip at the centre of mass",
+    )
+    roll.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="chassis roll [deg]",
+        title="Roll (constant-radius test)",
+    )
     for axis in (slip, roll):
-        axis.legend(fontsize=7)
+        _legend(axis, fontsize=7)
     figure.tight_layout()
     caption = (
         "Left: side-slip angle beta = atan(v_y/v_x) at the centre of mass (ISO 8855, > 0 "
@@ -168,12 +224,18 @@ def handling_diagram_figure(runs) -> tuple:
         axles.plot(ay, slips["front"], "-", color=colour, label=f"{run.label}: front")
         axles.plot(ay, slips["rear"], "--", color=colour, label=f"{run.label}: rear")
         difference.plot(ay, slips["front"] - slips["rear"], "-", color=colour, label=run.label)
-    axles.set(xlabel="lateral acceleration a_y/g [-]", ylabel="axle slip angle [deg]",
-              title="Axle slip angles (handling diagram)")  # fmt: skip
-    difference.set(xlabel="lateral acceleration a_y/g [-]",
-                   ylabel="alpha_front - alpha_rear [deg]", title="Slip-angle difference")  # fmt: skip
+    axles.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="axle slip angle [deg]",
+        title="Axle slip angles (handling diagram)",
+    )
+    difference.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="alpha_front - alpha_rear [deg]",
+        title="Slip-angle difference",
+    )
     for axis in (axles, difference):
-        axis.legend(fontsize=7)
+        _legend(axis, fontsize=7)
     figure.tight_layout()
     caption = (
         "Handling diagram of the constant-radius test: the mean slip angle of each axle's "
@@ -207,13 +269,30 @@ def yaw_rate_gain_figure(runs) -> tuple:
             limit = run.numbers["constant_radius"]["linear_limit_g"] or math.inf
             inside = [p for p in points if p["lat_acc_g"] <= limit]
             measured_speed, gain = measured_yaw_rate_gain(inside, run.numbers["tau_s"])
-            axis.plot(measured_speed / KPH, gain, MARKERS[index % 7], color=colour, ms=3,
-                      mfc="none", label=f"{run.label}: constant-radius points")  # fmt: skip
-    axis.plot(speed / KPH, speed / runs[0].numbers["wheelbase_m"], ":", color="0.5",
-              label="neutral steer v/l")  # fmt: skip
-    axis.set(xlabel="speed [km/h]", ylabel="yaw-rate gain r/delta [1/s]", xlim=(0, 150),
-             ylim=(0, None), title="Steady-state yaw-rate gain")  # fmt: skip
-    axis.legend(fontsize=7)
+            axis.plot(
+                measured_speed / KPH,
+                gain,
+                MARKERS[index % 7],
+                color=colour,
+                ms=3,
+                mfc="none",
+                label=f"{run.label}: constant-radius points",
+            )
+    axis.plot(
+        speed / KPH,
+        speed / runs[0].numbers["wheelbase_m"],
+        ":",
+        color="0.5",
+        label="neutral steer v/l",
+    )
+    axis.set(
+        xlabel="speed [km/h]",
+        ylabel="yaw-rate gain r/delta [1/s]",
+        xlim=(0, 150),
+        ylim=(0, None),
+        title="Steady-state yaw-rate gain",
+    )
+    _legend(axis, fontsize=7)
     figure.tight_layout()
     caption = (
         "Steady-state yaw-rate gain r/delta (delta: road-wheel steer, tau_s x steering-wheel "
@@ -235,13 +314,20 @@ def load_transfer_figure(runs) -> tuple:
             continue
         ay, colour = understeer.column(points, "lat_acc_g"), _colour(index)
         share = run.numbers["constant_radius"]["lltd_front"]
-        axis.plot(ay, transfer["front"], "-", color=colour,
-                  label=f"{run.label}: front (LLTD {100 * share:.1f} % front)")  # fmt: skip
+        axis.plot(
+            ay,
+            transfer["front"],
+            "-",
+            color=colour,
+            label=f"{run.label}: front (LLTD {100 * share:.1f} % front)",
+        )
         axis.plot(ay, transfer["rear"], "--", color=colour, label=f"{run.label}: rear")
-    axis.set(xlabel="lateral acceleration a_y/g [-]",
-             ylabel="lateral load transfer (Fz_out - Fz_in)/2 [N]",
-             title="Lateral load transfer per axle (constant-radius test)")  # fmt: skip
-    axis.legend(fontsize=8)
+    axis.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="lateral load transfer (Fz_out - Fz_in)/2 [N]",
+        title="Lateral load transfer per axle (constant-radius test)",
+    )
+    _legend(axis, fontsize=8)
     figure.tight_layout()
     caption = (
         "Lateral load transfer of each axle, half the difference of the outer and inner "
@@ -270,17 +356,24 @@ def budget_figure(runs) -> tuple | None:
     names = [*BUDGET_LABELS, "residual", "total"]
     height = 0.8 / len(budgets)
     for index, (label, budget) in enumerate(budgets):
-        values = [*(budget["parts_rad_per_g"][n] for n in BUDGET_LABELS),
-                  budget["residual_rad_per_g"], budget["total_rad_per_g"]]  # fmt: skip
+        values = [
+            *(budget["parts_rad_per_g"][n] for n in BUDGET_LABELS),
+            budget["residual_rad_per_g"],
+            budget["total_rad_per_g"],
+        ]
         rows = np.arange(len(names)) + index * height
         axis.barh(rows, values, height, color=_colour(index), label=label)
-    axis.set_yticks(np.arange(len(names)) + 0.4 - height / 2,
-                    [*BUDGET_LABELS.values(), "residual", "total K_us"])  # fmt: skip
+    axis.set_yticks(
+        np.arange(len(names)) + 0.4 - height / 2,
+        [*BUDGET_LABELS.values(), "residual", "total K_us"],
+    )
     axis.invert_yaxis()
     axis.axvline(0.0, color="k", lw=0.8)
-    axis.set(xlabel="contribution to K_us [rad/g] (> 0 understeer)",
-             title="Understeer budget (constant-radius test)")  # fmt: skip
-    axis.legend(fontsize=8)
+    axis.set(
+        xlabel="contribution to K_us [rad/g] (> 0 understeer)",
+        title="Understeer budget (constant-radius test)",
+    )
+    _legend(axis, fontsize=8)
     figure.tight_layout()
     caption = (
         "K_us of the constant-radius test split into its parts, rad/g (> 0 adds understeer). "
@@ -294,8 +387,15 @@ def budget_figure(runs) -> tuple | None:
     return "understeer_budget", figure, caption
 
 
-FIGURES = (steer_figure, steering_wheel_figure, slip_and_roll_figure, handling_diagram_figure,
-           yaw_rate_gain_figure, load_transfer_figure, budget_figure)  # fmt: skip
+FIGURES = (
+    steer_figure,
+    steering_wheel_figure,
+    slip_and_roll_figure,
+    handling_diagram_figure,
+    yaw_rate_gain_figure,
+    load_transfer_figure,
+    budget_figure,
+)
 
 
 def all_figures(runs) -> list[tuple]:

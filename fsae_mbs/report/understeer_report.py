@@ -56,8 +56,10 @@ def _number(value, fmt: str = "{:.4f}") -> str:
 def _interval(method: dict) -> str:
     if method.get("k_us_rad_per_g") is None:
         return "-"
-    return (f"{method['k_us_rad_per_g']:.4f} [{_number(method['k_us_low_rad_per_g'])}, "
-            f"{_number(method['k_us_high_rad_per_g'])}]")  # fmt: skip
+    return (
+        f"{method['k_us_rad_per_g']:.4f} [{_number(method['k_us_low_rad_per_g'])}, "
+        f"{_number(method['k_us_high_rad_per_g'])}]"
+    )
 
 
 def _speed(method: dict) -> str:
@@ -71,9 +73,11 @@ def _agreement(numbers: dict) -> str:
     agreement = numbers.get("agreement")
     if not agreement:
         return "-"
-    return (f"{agreement['difference_rad_per_g']:+.4f} "
-            f"({_number(agreement['difference_in_stderr'], '{:+.1f}')} s.e.): "
-            f"{agreement['verdict']}")  # fmt: skip
+    return (
+        f"{agreement['difference_rad_per_g']:+.4f} "
+        f"({_number(agreement['difference_in_stderr'], '{:+.1f}')} s.e.): "
+        f"{agreement['verdict']}"
+    )
 
 
 def _degrees(value):
@@ -91,23 +95,49 @@ def quantities(numbers: dict) -> list[tuple[str, str, object, str]]:
         ("K_us step-steer", "rad/g", step["k_us_rad_per_g"], None),
         ("K_us constant radius", "deg/g", _degrees(circle["k_us_rad_per_g"]), "{:.3f}"),
         ("K_us step-steer", "deg/g", _degrees(step["k_us_rad_per_g"]), "{:.3f}"),
-        ("K_us difference, constant radius - step-steer", "rad/g",
-         (numbers.get("agreement") or {}).get("difference_rad_per_g"), None),
+        (
+            "K_us difference, constant radius - step-steer",
+            "rad/g",
+            (numbers.get("agreement") or {}).get("difference_rad_per_g"),
+            None,
+        ),
         ("linear limit, constant radius", "g", circle["linear_limit_g"], "{:.2f}"),
         ("linear limit, step-steer", "g", step["linear_limit_g"], "{:.2f}"),
-        ("steering-wheel gradient, constant radius", "deg/g",
-         circle["steering_wheel_gradient_deg_per_g"], "{:.2f}"),
-        ("side-slip gradient, constant radius", "deg/g", circle["beta_gradient_deg_per_g"], "{:.3f}"),
+        (
+            "steering-wheel gradient, constant radius",
+            "deg/g",
+            circle["steering_wheel_gradient_deg_per_g"],
+            "{:.2f}",
+        ),
+        (
+            "side-slip gradient, constant radius",
+            "deg/g",
+            circle["beta_gradient_deg_per_g"],
+            "{:.3f}",
+        ),
         ("side-slip gradient, step-steer", "deg/g", step["beta_gradient_deg_per_g"], "{:.3f}"),
         ("roll gradient", "deg/g", circle["roll_gradient_deg_per_g"], "{:.3f}"),
-        ("slip-angle difference gradient d(alpha_f - alpha_r)/d(a_y/g)", "rad/g",
-         circle["slip_difference_gradient_rad_per_g"], None),
-        ("LLTD front share", "%", None if circle["lltd_front"] is None else 100 * circle["lltd_front"],
-         "{:.1f}"),
+        (
+            "slip-angle difference gradient d(alpha_f - alpha_r)/d(a_y/g)",
+            "rad/g",
+            circle["slip_difference_gradient_rad_per_g"],
+            None,
+        ),
+        (
+            "LLTD front share",
+            "%",
+            None if circle["lltd_front"] is None else 100 * circle["lltd_front"],
+            "{:.1f}",
+        ),
         ("max lateral acceleration, constant radius", "g", circle["max_lat_acc_g"], "{:.2f}"),
         ("step-steer speed", "km/h", step.get("speed_kph"), "{:.1f}"),
-        ("constant-radius mean speed over the linear range", "km/h", circle["mean_speed_kph"], "{:.1f}"),
-    ]  # fmt: skip
+        (
+            "constant-radius mean speed over the linear range",
+            "km/h",
+            circle["mean_speed_kph"],
+            "{:.1f}",
+        ),
+    ]
     for key, label in BUDGET_LABELS.items():
         rows.append((f"budget: {label}", "rad/g", parts.get(key), None))
     rows.append(("budget: residual", "rad/g", budget.get("residual_rad_per_g"), None))
@@ -132,14 +162,28 @@ def results_table(runs) -> doc.Table:
             cells.append(_number(value - base, "{:+.4f}") if both else "-")
         rows.append(tuple(cells))
     extra = [
-        ("K_us constant radius, 95 % interval", "rad/g", *(_interval(r.numbers["constant_radius"]) for r in runs)),
-        ("K_us step-steer, 95 % interval", "rad/g", *(_interval(r.numbers["step_steer"]) for r in runs)),
+        (
+            "K_us constant radius, 95 % interval",
+            "rad/g",
+            *(_interval(r.numbers["constant_radius"]) for r in runs),
+        ),
+        (
+            "K_us step-steer, 95 % interval",
+            "rad/g",
+            *(_interval(r.numbers["step_steer"]) for r in runs),
+        ),
         ("agreement of the two methods", "rad/g", *(_agreement(r.numbers) for r in runs)),
-        ("characteristic / critical speed (constant radius)", "km/h",
-         *(_speed(r.numbers["constant_radius"]) for r in runs)),
-        ("characteristic / critical speed (step-steer)", "km/h",
-         *(_speed(r.numbers["step_steer"]) for r in runs)),
-    ]  # fmt: skip
+        (
+            "characteristic / critical speed (constant radius)",
+            "km/h",
+            *(_speed(r.numbers["constant_radius"]) for r in runs),
+        ),
+        (
+            "characteristic / critical speed (step-steer)",
+            "km/h",
+            *(_speed(r.numbers["step_steer"]) for r in runs),
+        ),
+    ]
     pad = ("",) * (len(header) - 2 - len(runs))
     rows[3:3] = [(*row, *pad) for row in extra]
     return doc.Table("Results", tuple(header), tuple(rows))
@@ -155,8 +199,10 @@ def budget_table(runs) -> doc.Table:
             budget = run.numbers.get("budget")
             cells.append("-" if not budget else _number(budget["parts_rad_per_g"][key]))
         rows.append((*cells, BUDGET_METHODS[key]))
-    for key, label, how in (("residual_rad_per_g", "residual", "total minus the parts"),
-                            ("total_rad_per_g", "total K_us", "constant-radius test")):  # fmt: skip
+    for key, label, how in (
+        ("residual_rad_per_g", "residual", "total minus the parts"),
+        ("total_rad_per_g", "total K_us", "constant-radius test"),
+    ):
         cells = [_number((run.numbers.get("budget") or {}).get(key)) for run in runs]
         rows.append((label, *cells, how))
     return doc.Table("Understeer budget, rad/g (> 0 understeer)", header, tuple(rows))
@@ -169,10 +215,18 @@ def runs_table(runs) -> doc.Table:
         for key, outcome in run.outcomes.items():
             summary = outcome.summary
             simulated = summary.get("simulated_time_s")
-            rows.append((f"{run.label}: {key}", outcome.status.value, _number(simulated, "{:.1f}"),
-                         _number(summary.get("wall_time_s"), "{:.1f}"), outcome.reason))  # fmt: skip
-    return doc.Table("Runs on the model", ("run", "status", "simulated s", "wall s", "reason"),
-                     tuple(rows))  # fmt: skip
+            rows.append(
+                (
+                    f"{run.label}: {key}",
+                    outcome.status.value,
+                    _number(simulated, "{:.1f}"),
+                    _number(summary.get("wall_time_s"), "{:.1f}"),
+                    outcome.reason,
+                )
+            )
+    return doc.Table(
+        "Runs on the model", ("run", "status", "simulated s", "wall s", "reason"), tuple(rows)
+    )
 
 
 def build(runs, quick: bool = False) -> doc.Document:
@@ -185,8 +239,9 @@ def build(runs, quick: bool = False) -> doc.Document:
         "K_us = d(delta - l r/v)/d(a_y/g) over the linear range, delta = tau_s x steering-wheel "
         "angle with tau_s from the Ackermann test (R = 50 m, 4 km/h); intervals are 95 % "
         "Student-t intervals of the least-squares slope.",
-        f"Constant-radius test (ISO 4138 constant-radius method): R = {circle.get('radius_m', 0):g} m, "
-        "speed rising slowly, quasi-steady points in time bins. Step-steer series: constant "
+        "Constant-radius test (ISO 4138 constant-radius method): "
+        f"R = {circle.get('radius_m') or 0:g} m, speed rising slowly, quasi-steady points in "
+        "time bins. Step-steer series: constant "
         "speed 50 km/h, steering-wheel steps held until steady.",
         "The two methods agree when each K_us lies inside the other's interval; the "
         "constant-radius points span speeds, the step-steer points one speed, so aerodynamic "
@@ -199,9 +254,11 @@ def build(runs, quick: bool = False) -> doc.Document:
         notes.insert(0, "QUICK variants of the events (for checks): shorter runs, coarser numbers.")
     labels = ", ".join(run.label for run in runs)
     document = doc.Document(
-        f"Understeer report: {vehicle.name}", f"set-ups: {labels}", notes,
+        f"Understeer report: {vehicle.name}",
+        f"set-ups: {labels}",
+        notes,
         [setup_table(runs), results_table(runs), budget_table(runs), runs_table(runs)],
-    )  # fmt: skip
+    )
     for name, figure, caption in all_figures(runs):
         document.figures.append(doc.Figure(name, doc.png_bytes(figure), caption))
     return document
@@ -230,8 +287,11 @@ def write(runs, folder, quick: bool = False, figures_folder=None) -> dict[str, P
         "pdf": doc.write_pdf(document, folder / "report.pdf"),
         "csv": write_csv(runs, folder / "understeer.csv"),
     }
-    data = {"vehicle": runs[0].vehicle.name, "quick": quick,
-            "setups": {run.label: run.numbers for run in runs}}  # fmt: skip
+    data = {
+        "vehicle": runs[0].vehicle.name,
+        "quick": quick,
+        "setups": {run.label: run.numbers for run in runs},
+    }
     files["json"] = folder / "understeer.json"
     files["json"].write_text(json_text(data))
     if figures_folder is not None:
