@@ -72,8 +72,9 @@ def run_understeer(args: argparse.Namespace) -> int:
             f"{run.label}: K_us constant radius {_fmt(circle['k_us_rad_per_g'])} rad/g, "
             f"step-steer {_fmt(step['k_us_rad_per_g'])} rad/g ({run.wall_time_s:.0f} s)"
         )
-    for path in files.values():
-        print(f"wrote {path}")
+    for kind in ("html", "pdf", "csv", "json"):
+        print(f"wrote {files[kind]}")
+    print(f"wrote {len(files['points'])} point tables (points_*.csv) in {args.out}")
     return 0
 
 

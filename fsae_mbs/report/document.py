@@ -10,6 +10,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+import re
 import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,8 +27,8 @@ h1 { font-size: 1.6em; margin-bottom: 0.2em; } h2 { font-size: 1.25em; margin-to
 p.subtitle { color: #555; margin-top: 0; }
 table { border-collapse: collapse; margin: 0.6em 0 1.2em; font-size: 0.92em; }
 caption { caption-side: top; text-align: left; font-weight: bold; padding-bottom: 0.3em; }
-th, td { border: 1px solid #bbb; padding: 0.25em 0.6em; text-align: right; }
-th { background: #eee; } td:first-child, th:first-child { text-align: left; }
+th, td { border: 1px solid #bbb; padding: 0.25em 0.6em; text-align: left; }
+th { background: #eee; } td.number { text-align: right; white-space: nowrap; }
 figure { margin: 1.5em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.92em; color: #333; margin-top: 0.3em; }
 ul.notes li { margin-bottom: 0.3em; }
@@ -86,10 +87,7 @@ def html_text(document: Document) -> str:
         parts.append(f'<ul class="notes">{items}</ul>')
     for table in document.tables:
         head = "".join(f"<th>{escape(cell)}</th>" for cell in table.header)
-        body = "".join(
-            "<tr>" + "".join(f"<td>{escape(cell)}</td>" for cell in row) + "</tr>"
-            for row in table.rows
-        )
+        body = "".join("<tr>" + "".join(map(_cell, row)) + "</tr>" for row in table.rows)
         parts.append(
             f"<table><caption>{escape(table.caption)}</caption>"
             f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
@@ -104,6 +102,15 @@ def html_text(document: Document) -> str:
         )
     parts.append("</body></html>")
     return "\n".join(parts) + "\n"
+
+
+NUMBER = re.compile(r"^[+-]?(\d|\.\d)[\d.eE+-]*( \[.*\]| \(.*\))?$|^-$")
+
+
+def _cell(text: str) -> str:
+    """A table cell; numbers (with an interval or a note in brackets) right-aligned."""
+    css = ' class="number"' if NUMBER.match(text) else ""
+    return f"<td{css}>{html.escape(text)}</td>"
 
 
 def write_html(document: Document, path) -> Path:

@@ -132,6 +132,53 @@ def _steer_fit(points, method: dict, tau_s: float):
     return understeer.fit_slope(ay[inside], steer[inside])
 
 
+def understeer_angle_figure(runs) -> tuple:
+    """The understeer angle delta - l r / v against a_y / g: its slope is K_us, both methods."""
+    figure, (axis,) = _panels(1, height=4.2)
+    for index, run in enumerate(runs):
+        colour, tau_s, wheelbase = _colour(index), run.numbers["tau_s"], run.numbers["wheelbase_m"]
+        for key, style, marker in (("constant-radius", "-", "o"), ("step-steer", "--", "s")):
+            points, method = _points(run, key), _method(run, key)
+            if not points:
+                continue
+            ay = understeer.column(points, "lat_acc_g")
+            angle = np.degrees(understeer.understeer_angle_rad(points, wheelbase, tau_s))
+            axis.plot(
+                ay, angle, marker, color=colour, ms=4 if key == "step-steer" else 3, mfc="none"
+            )
+            fit = method.get("k_us_fit")
+            if fit:
+                line = np.linspace(0.0, method["linear_limit_g"], 20)
+                label = (
+                    f"{run.label}, {key}: K_us {fit['value']:.4f} "
+                    f"[{fit['low']:.4f}, {fit['high']:.4f}] rad/g"
+                )
+                axis.plot(
+                    line,
+                    np.degrees(fit["intercept"] + fit["value"] * line),
+                    style,
+                    color=colour,
+                    lw=1.4,
+                    label=label,
+                )
+    axis.axhline(0.0, color="0.4", lw=0.8)
+    axis.set(
+        xlabel="lateral acceleration a_y/g [-]",
+        ylabel="understeer angle delta - l r/v [deg]",
+        title="Understeer angle: K_us by both methods",
+    )
+    _legend(axis, fontsize=8, loc="upper left")
+    figure.tight_layout()
+    caption = (
+        "Understeer angle, the steer angle less the kinematic steer l r/v of the curvature "
+        "the car drives, against lateral acceleration: circles, the constant-radius test; "
+        "squares, the step-steer series at 50 km/h. Lines: least-squares fits over each "
+        "linear range, whose slopes are K_us (legend: value and 95 % interval, rad/g; > 0 "
+        "understeer). Points past the line's end lie beyond the linear limit."
+    )
+    return "understeer_angle", figure, caption
+
+
 def steering_wheel_figure(runs) -> tuple:
     """Steering-wheel angle against a_y / g, both methods."""
     figure, (axis,) = _panels(1, height=4.0)
@@ -389,6 +436,7 @@ def budget_figure(runs) -> tuple | None:
 
 FIGURES = (
     steer_figure,
+    understeer_angle_figure,
     steering_wheel_figure,
     slip_and_roll_figure,
     handling_diagram_figure,

@@ -141,7 +141,6 @@ def quantities(numbers: dict) -> list[tuple[str, str, object, str]]:
     for key, label in BUDGET_LABELS.items():
         rows.append((f"budget: {label}", "rad/g", parts.get(key), None))
     rows.append(("budget: residual", "rad/g", budget.get("residual_rad_per_g"), None))
-    rows.append(("report runs wall time", "s", numbers.get("wall_time_s"), "{:.0f}"))
     return [(name, unit, value, _number(value, fmt or "{:.4f}")) for name, unit, value, fmt in rows]
 
 
@@ -276,9 +275,33 @@ def write_csv(runs, path: Path) -> Path:
     return Path(path)
 
 
+def write_points(runs, folder: Path) -> list[Path]:
+    """``points_<set-up>_<run>.csv``: every steady point of each set-up's runs."""
+    files = []
+    for run in runs:
+        for key, outcome in run.outcomes.items():
+            points = outcome.summary.get("points") or []
+            if not points:
+                continue
+            names = list(dict.fromkeys(name for point in points for name in point))
+            path = Path(folder) / f"points_{_stem(run.label)}_{key}.csv"
+            with path.open("w", newline="") as handle:
+                writer = csv.writer(handle)
+                writer.writerow(names)
+                for point in points:
+                    writer.writerow(["" if point.get(n) is None else repr(point[n]) for n in names])
+            files.append(path)
+    return files
+
+
+def _stem(label: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_" else "_" for c in label)
+
+
 def write(runs, folder, quick: bool = False, figures_folder=None) -> dict[str, Path]:
-    """Write ``report.html``, ``report.pdf``, ``understeer.csv`` and ``understeer.json``
-    into ``folder`` (and each figure as PNG into ``figures_folder`` when given)."""
+    """Write ``report.html``, ``report.pdf``, ``understeer.csv``, ``understeer.json`` and
+    the steady points (``points_<set-up>_<run>.csv``) into ``folder``, and each figure as
+    PNG into ``figures_folder`` when given. Returns the files by kind."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     document = build(runs, quick)
@@ -294,6 +317,7 @@ def write(runs, folder, quick: bool = False, figures_folder=None) -> dict[str, P
     }
     files["json"] = folder / "understeer.json"
     files["json"].write_text(json_text(data))
+    files["points"] = write_points(runs, folder)
     if figures_folder is not None:
         Path(figures_folder).mkdir(parents=True, exist_ok=True)
         for figure in document.figures:
