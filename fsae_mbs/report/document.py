@@ -1,8 +1,8 @@
 """A report document written as one self-contained HTML file and as a PDF.
 
 HTML: inline CSS, every figure a base64 PNG data URI, no script, font or link from outside.
-PDF (matplotlib's PdfPages, nothing beyond matplotlib): title pages with the notes and the
-tables as text, then one page per figure with its caption beneath.
+PDF (matplotlib's PdfPages, nothing beyond matplotlib): landscape title pages with the
+notes and the tables as text, then one landscape page per figure with its caption beneath.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from pathlib import Path
 from fsae_mbs.report.figures import pyplot
 
 FIGURE_DPI = 110
-A4_PORTRAIT_IN = (8.27, 11.69)
+A4_LANDSCAPE_IN = (11.69, 8.27)
 
 CSS = """
 body { font-family: sans-serif; max-width: 1100px; margin: 2em auto; padding: 0 1em;
@@ -135,16 +135,24 @@ def table_lines(table: Table) -> list[str]:
     return [table.caption, rule, line(table.header), rule, *map(line, table.rows), ""]
 
 
-def text_pages(document: Document, lines_per_page: int = 62) -> list[list[str]]:
-    """The PDF's text pages: notes (wrapped) and tables as lines, split into pages."""
-    lines = [document.subtitle, ""]
+def text_pages(document: Document, lines_per_page: int = 64) -> list[list[str]]:
+    """The PDF's text pages: the notes (wrapped) and each table as lines; a table starts
+    a new page when it does not fit on the current one (only a table longer than a page
+    is split)."""
+    notes = [document.subtitle, ""]
     for note in document.notes:
-        wrapped = textwrap.wrap(note, 100)
-        lines += ["- " + wrapped[0], *("  " + more for more in wrapped[1:])]
-    lines.append("")
-    for table in document.tables:
-        lines += table_lines(table)
-    return [lines[i : i + lines_per_page] for i in range(0, len(lines), lines_per_page)]
+        wrapped = textwrap.wrap(note, 150)
+        notes += ["- " + wrapped[0], *("  " + more for more in wrapped[1:])]
+    blocks = [[*notes, ""], *(table_lines(table) for table in document.tables)]
+    pages: list[list[str]] = [[]]
+    for block in blocks:
+        if pages[-1] and len(pages[-1]) + len(block) > lines_per_page:
+            pages.append([])
+        for line in block:
+            if len(pages[-1]) >= lines_per_page:
+                pages.append([])
+            pages[-1].append(line)
+    return pages
 
 
 def write_pdf(document: Document, path) -> Path:
@@ -158,24 +166,26 @@ def write_pdf(document: Document, path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     with PdfPages(path, metadata={"Title": document.title}) as pdf:
         for number, lines in enumerate(text_pages(document)):
-            page = plt.figure(figsize=A4_PORTRAIT_IN)
+            page = plt.figure(figsize=A4_LANDSCAPE_IN)
             top = 0.95
             if number == 0:
-                page.text(0.06, top, document.title, fontsize=15, weight="bold", va="top")
+                page.text(0.04, top, document.title, fontsize=15, weight="bold", va="top")
                 top -= 0.04
-            page.text(0.06, top, "\n".join(lines), family="monospace", fontsize=6.4, va="top")
+            page.text(0.04, top, "\n".join(lines), family="monospace", fontsize=6.6, va="top")
             pdf.savefig(page)
             plt.close(page)
         for number, figure in enumerate(document.figures, 1):
-            page = plt.figure(figsize=A4_PORTRAIT_IN)
+            page = plt.figure(figsize=A4_LANDSCAPE_IN)
             image = images.imread(io.BytesIO(figure.png), format="png")
             height, width = image.shape[:2]
-            axis_height = 0.88 * height / width * A4_PORTRAIT_IN[0] / A4_PORTRAIT_IN[1]
-            axis = page.add_axes((0.06, 0.92 - axis_height, 0.88, axis_height))
+            page_w, page_h = A4_LANDSCAPE_IN
+            axis_w = min(0.92, 0.78 * page_h * width / height / page_w)  # room for the caption
+            axis_h = axis_w * height / width * page_w / page_h
+            axis = page.add_axes(((1.0 - axis_w) / 2, 0.96 - axis_h, axis_w, axis_h))
             axis.imshow(image)
             axis.axis("off")
-            caption = "\n".join(textwrap.wrap(f"Figure {number}. {figure.caption}", 105))
-            page.text(0.06, 0.9 - axis_height, caption, fontsize=8, va="top")
+            caption = "\n".join(textwrap.wrap(f"Figure {number}. {figure.caption}", 150))
+            page.text(0.04, 0.94 - axis_h, caption, fontsize=8.5, va="top")
             pdf.savefig(page)
             plt.close(page)
     return path

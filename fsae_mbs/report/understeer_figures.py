@@ -135,6 +135,7 @@ def _steer_fit(points, method: dict, tau_s: float):
 def understeer_angle_figure(runs) -> tuple:
     """The understeer angle delta - l r / v against a_y / g: its slope is K_us, both methods."""
     figure, (axis,) = _panels(1, height=4.2)
+    inside = []  # the understeer angles of the linear ranges, deg (the axis shows them)
     for index, run in enumerate(runs):
         colour, tau_s, wheelbase = _colour(index), run.numbers["tau_s"], run.numbers["wheelbase_m"]
         for key, style, marker in (("constant-radius", "-", "o"), ("step-steer", "--", "s")):
@@ -147,6 +148,8 @@ def understeer_angle_figure(runs) -> tuple:
                 ay, angle, marker, color=colour, ms=4 if key == "step-steer" else 3, mfc="none"
             )
             fit = method.get("k_us_fit")
+            if method.get("linear_limit_g") is not None:
+                inside += list(angle[ay <= method["linear_limit_g"] + 1e-12])
             if fit:
                 line = np.linspace(0.0, method["linear_limit_g"], 20)
                 label = (
@@ -162,6 +165,10 @@ def understeer_angle_figure(runs) -> tuple:
                     label=label,
                 )
     axis.axhline(0.0, color="0.4", lw=0.8)
+    if inside:
+        low, high = min(inside), max(inside)
+        margin = max(0.5 * (high - low), 0.1)
+        axis.set_ylim(low - margin, high + 2.0 * margin)
     axis.set(
         xlabel="lateral acceleration a_y/g [-]",
         ylabel="understeer angle delta - l r/v [deg]",
@@ -174,7 +181,8 @@ def understeer_angle_figure(runs) -> tuple:
         "the car drives, against lateral acceleration: circles, the constant-radius test; "
         "squares, the step-steer series at 50 km/h. Lines: least-squares fits over each "
         "linear range, whose slopes are K_us (legend: value and 95 % interval, rad/g; > 0 "
-        "understeer). Points past the line's end lie beyond the linear limit."
+        "understeer). Points past the line's end lie beyond the linear limit; the axis shows "
+        "the linear ranges (points far beyond them are off the plot)."
     )
     return "understeer_angle", figure, caption
 

@@ -96,6 +96,24 @@ def quantities(numbers: dict) -> list[tuple[str, str, object, str]]:
         ("K_us constant radius", "deg/g", _degrees(circle["k_us_rad_per_g"]), "{:.3f}"),
         ("K_us step-steer", "deg/g", _degrees(step["k_us_rad_per_g"]), "{:.3f}"),
         (
+            "K_us step-steer from the front road-wheel angle channels",
+            "rad/g",
+            step.get("k_us_road_wheel_rad_per_g"),
+            None,
+        ),
+        (
+            "K_us change per 1 % of tau_s, constant radius",
+            "rad/g",
+            circle.get("k_us_per_percent_tau_s_rad_per_g"),
+            "{:.5f}",
+        ),
+        (
+            "K_us change per 1 % of tau_s, step-steer",
+            "rad/g",
+            step.get("k_us_per_percent_tau_s_rad_per_g"),
+            "{:.5f}",
+        ),
+        (
             "K_us difference, constant radius - step-steer",
             "rad/g",
             (numbers.get("agreement") or {}).get("difference_rad_per_g"),
@@ -242,9 +260,11 @@ def build(runs, quick: bool = False) -> doc.Document:
         f"R = {circle.get('radius_m') or 0:g} m, speed rising slowly, quasi-steady points in "
         "time bins. Step-steer series: constant "
         "speed 50 km/h, steering-wheel steps held until steady.",
-        "The two methods agree when each K_us lies inside the other's interval; the "
-        "constant-radius points span speeds, the step-steer points one speed, so aerodynamic "
-        "load can make them differ.",
+        "The two methods agree when each K_us lies inside the other's interval. They need "
+        "not: the constant-radius points span speeds (aerodynamic load), and at constant speed "
+        "K_us is the steer slope less l g/v^2, so an error of the steering ratio tau_s moves "
+        "it by the steer slope per unit error (see 'K_us change per 1 % of tau_s'); on the "
+        "constant radius the steering-wheel angle barely changes and tau_s hardly matters.",
         "Understeer budget: camber by rerun (tyre without camber sensitivity), roll steer and "
         "tyres/load transfer from the model's channels, compliance steer 0 (the model's "
         "steering and joints are rigid); the residual is stated.",
