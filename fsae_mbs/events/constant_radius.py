@@ -160,7 +160,8 @@ def run(
     tau_s = tau_s or steering_ratio_estimate(vehicle)
     points = steady_bins(output, procedure)
     summary.update(radius_m=procedure.radius_m, tau_s=tau_s, points=points)
-    summary["max_lat_acc_g"] = float(np.max(np.abs(output.trace["ay_m_per_s2"])) / G)
+    # the highest quasi-steady a_y (the raw trace's peak holds the transient at the limit)
+    summary["max_lat_acc_g"] = max((p["lat_acc_g"] for p in points), default=None)
     gradients = understeer.point_gradients(points, vehicle.wheelbase_m, tau_s)
     summary.update(gradients)
     if gradients["k_us_rad_per_g"] is None:

@@ -144,7 +144,7 @@ def setup_numbers(vehicle, outcomes: dict) -> dict:
         points = outcomes[key].summary.get("points") or []
         rack_only = rack_only_steer_deg(vehicle, points) if key != "step-steer" else None
         gradients = understeer.point_gradients(points, wheelbase, tau_s, rack_only)
-        gradients["max_lat_acc_g"] = outcomes[key].summary.get("max_lat_acc_g")
+        gradients["max_lat_acc_g"] = max((p["lat_acc_g"] for p in points), default=None)
         gradients["points"] = len(points)
         methods[key] = gradients
     for gradients in methods.values():

@@ -359,9 +359,11 @@ def understeer_budget(
         "compliance_steer": compliance_rad_per_g,
     }
     residual = total_rad_per_g - sum(parts.values())
+    gross = sum(abs(value) for value in parts.values())
     return {
         "total_rad_per_g": total_rad_per_g,
         "parts_rad_per_g": parts,
         "residual_rad_per_g": residual,
-        "residual_fraction": residual / total_rad_per_g if total_rad_per_g else None,
+        # against the parts' sizes (the total itself may be near 0 for a neutral car)
+        "residual_of_parts": residual / gross if gross else None,
     }

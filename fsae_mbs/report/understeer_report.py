@@ -159,6 +159,15 @@ def quantities(numbers: dict) -> list[tuple[str, str, object, str]]:
     for key, label in BUDGET_LABELS.items():
         rows.append((f"budget: {label}", "rad/g", parts.get(key), None))
     rows.append(("budget: residual", "rad/g", budget.get("residual_rad_per_g"), None))
+    share = budget.get("residual_of_parts")
+    rows.append(
+        (
+            "budget: residual against the sum of |parts|",
+            "%",
+            None if share is None else 100 * share,
+            "{:.1f}",
+        )
+    )
     return [(name, unit, value, _number(value, fmt or "{:.4f}")) for name, unit, value, fmt in rows]
 
 
@@ -217,7 +226,11 @@ def budget_table(runs) -> doc.Table:
             cells.append("-" if not budget else _number(budget["parts_rad_per_g"][key]))
         rows.append((*cells, BUDGET_METHODS[key]))
     for key, label, how in (
-        ("residual_rad_per_g", "residual", "total minus the parts"),
+        (
+            "residual_rad_per_g",
+            "residual",
+            "total minus the parts (see the Results table for its share of the parts' sizes)",
+        ),
         ("total_rad_per_g", "total K_us", "constant-radius test"),
     ):
         cells = [_number((run.numbers.get("budget") or {}).get(key)) for run in runs]
