@@ -16,7 +16,8 @@ from fsae_mbs.events.registry import EVENTS, NAMES
 
 def register(subparsers) -> None:
     """Add the ``event`` and ``events`` subcommands."""
-    listing = "\n".join(f"  {entry.name:<14}{entry.title}" for entry in EVENTS)
+    width = max(len(entry.name) for entry in EVENTS) + 2
+    listing = "\n".join(f"  {entry.name:<{width}}{entry.title}" for entry in EVENTS)
     one = subparsers.add_parser(
         "event", help="run one FSAE test on the full-vehicle model",
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -29,7 +30,8 @@ def register(subparsers) -> None:
     one.set_defaults(handler=run_one)
     every = subparsers.add_parser(
         "events", help="run every FSAE test and print one summary table",
-        description=f"Run the {', '.join(NAMES)} tests, in this order, and print one table.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=f"Run every test, in this order, and print one table.\n\ntests:\n{listing}",
     )  # fmt: skip
     common_options(every)
     every.set_defaults(handler=run_every)

@@ -30,7 +30,7 @@ def test_cli_choices_are_the_registry_names_in_run_order():
     (name,) = [a for a in _subcommand("event")._actions if a.dest == "name"]
     assert tuple(name.choices) == registry.NAMES
     assert registry.NAMES == ("tilt", "brake", "acceleration", "ackermann", "skidpad",
-                              "step-steer")  # fmt: skip
+                              "step-steer", "constant-radius")  # fmt: skip
     every = _subcommand("events").format_help()
     assert all(event in every for event in registry.NAMES)
 
