@@ -147,7 +147,7 @@ def quantities(numbers: dict) -> list[tuple[str, str, object, str]]:
             None if circle["lltd_front"] is None else 100 * circle["lltd_front"],
             "{:.1f}",
         ),
-        ("max lateral acceleration, constant radius", "g", circle["max_lat_acc_g"], "{:.2f}"),
+        ("highest quasi-steady a_y, constant radius", "g", circle["max_lat_acc_g"], "{:.2f}"),
         ("step-steer speed", "km/h", step.get("speed_kph"), "{:.1f}"),
         (
             "constant-radius mean speed over the linear range",
