@@ -23,6 +23,7 @@ SUBCOMMAND_MODULES = (
     "fsae_mbs.lapsim.cli",
     "fsae_mbs.ocp.cli",
     "fsae_mbs.studies.cli",
+    "fsae_mbs.report.cli",
 )
 
 

@@ -25,8 +25,9 @@ event files:
 
 def register(subparsers) -> None:
     """Add the ``event`` and ``events`` subcommands."""
-    fsae = "\n".join(f"  {e.name:<15}{e.title}" for e in EVENTS if e.suite == "fsae")
-    extra = "\n".join(f"  {e.name:<15}{e.title}" for e in EVENTS if e.suite != "fsae")
+    width = max(len(entry.name) for entry in EVENTS) + 2
+    fsae = "\n".join(f"  {e.name:<{width}}{e.title}" for e in EVENTS if e.suite == "fsae")
+    extra = "\n".join(f"  {e.name:<{width}}{e.title}" for e in EVENTS if e.suite != "fsae")
     one = subparsers.add_parser(
         "event", help="run one FSAE test, manoeuvre or event file on the full-vehicle model",
         formatter_class=argparse.RawDescriptionHelpFormatter,

@@ -57,6 +57,11 @@ EVENTS = (
         "step-steer", "fsae_mbs.events.step_steer", "understeer gradient K_us at 50 km/h",
         inputs=(Input("tau_s", "ackermann", "tau_s"),),
     ),
+    EventEntry(
+        "constant-radius", "fsae_mbs.events.constant_radius",
+        "understeer gradient K_us on R = 15 m, speed rising (ISO 4138)",
+        inputs=(Input("tau_s", "ackermann", "tau_s"),), suite="manoeuvre",
+    ),
     EventEntry("lane-change", "fsae_mbs.events.lane_change",
                "double lane change: peak yaw rate, side-slip, offset", suite="manoeuvre"),
     EventEntry("j-turn", "fsae_mbs.events.j_turn",

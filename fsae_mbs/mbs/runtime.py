@@ -32,7 +32,6 @@ from fsae_mbs.mbs.powertrain import (
 )
 from fsae_mbs.mbs.steering import steering_wheel_torque_nm
 from fsae_mbs.mbs.tyre_force import WheelContact, WheelTyre
-from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.units import RPM
 
 OV = exu.OutputVariableType
@@ -154,7 +153,7 @@ class ModelRuntime:
         self.static_speed = static_speed_m_per_s
         self.max_airborne = max_airborne_time_s
         self.max_lift = max_wheel_lift_m
-        tyre = Pac2002Tyre.from_tir(vehicle.tyre_file)
+        tyre = vehicle.tyre  # read once, at load_vehicle
         if road_friction_scale != 1.0:
             tyre = tyre.with_road_friction(road_friction_scale)
         self.wheels = []

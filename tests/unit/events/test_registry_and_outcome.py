@@ -33,7 +33,7 @@ def test_cli_choices_are_the_registry_names_in_run_order():
         name.type("autocross")
     assert registry.FSAE_NAMES == ("tilt", "brake", "acceleration", "ackermann", "skidpad",
                                    "step-steer")  # fmt: skip
-    assert registry.MANOEUVRE_NAMES == ("lane-change", "j-turn", "power-on-off",
+    assert registry.MANOEUVRE_NAMES == ("constant-radius", "lane-change", "j-turn", "power-on-off",
                                         "brake-in-turn", "kerb-strike")  # fmt: skip
     one = _subcommand("event").format_help()
     assert all(event in one for event in registry.NAMES) and "event_files.md" in one
