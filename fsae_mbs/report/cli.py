@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 
 def register(subparsers) -> None:
@@ -31,7 +32,11 @@ def register(subparsers) -> None:
         default=[],
         help="set-up file; repeat to compare (default: the baseline); the first is the reference",
     )
-    understeer.add_argument("--study", metavar="DIR", help="a set-up study's store (not yet)")
+    understeer.add_argument(
+        "--study", metavar="DIR",
+        help="a set-up study's store: report its base set-up against the best set-up of "
+        "each objective (after any --setup files)",
+    )  # fmt: skip
     understeer.add_argument(
         "--out", metavar="DIR", default="understeer_report", help="output folder"
     )
@@ -48,18 +53,14 @@ def register(subparsers) -> None:
 
 
 def run_understeer(args: argparse.Namespace) -> int:
-    from fsae_mbs.errors import InputError
     from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
     from fsae_mbs.report import understeer_report
     from fsae_mbs.report.runs import run_setup
 
+    setups = [load_setup(path) for path in args.setup]
     if args.study:
-        raise InputError(
-            "reporting from a study's store is not available yet: pass the set-ups with "
-            "--setup FILE (repeatable)",
-            key="--study",
-        )
-    setups = [load_setup(path) for path in args.setup] or [None]
+        setups += study_setups(args.study)
+    setups = setups or [None]
     runs = []
     for setup in setups:
         vehicle = load_vehicle(args.vehicle_dir, setup=setup).on_road(args.road_friction)
@@ -76,6 +77,32 @@ def run_understeer(args: argparse.Namespace) -> int:
         print(f"wrote {files[kind]}")
     print(f"wrote {len(files['points'])} point tables (points_*.csv) in {args.out}")
     return 0
+
+
+def study_setups(folder) -> list:
+    """The base set-up of the study in ``folder`` and the best set-up of each objective.
+
+    Raises
+    ------
+    InputError
+        Naming the folder when it holds no study or no feasible case.
+    """
+    from fsae_mbs.errors import InputError
+    from fsae_mbs.studies.answers import best_cases, case_setup
+    from fsae_mbs.studies.store import StudyReader
+    from fsae_mbs.vehicle import Setup
+
+    reader = StudyReader(folder)
+    study, table = reader.study, reader.table()
+    best = best_cases(study, table)
+    if not best:
+        raise InputError("the study has no feasible case to report", file=folder, key="--study")
+    setups = [Setup.from_dict(study.base_setup, source=Path(folder))]
+    for objective, case in best.items():
+        setup = case_setup(study, case)
+        setup["name"] = f"best {objective}"
+        setups.append(Setup.from_dict(setup, source=Path(folder)))
+    return setups
 
 
 def _unique_labels(runs) -> None:

@@ -134,3 +134,16 @@ def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
     assert done.returncode == 0, done.stderr.decode()
     assert len(StudyReader(out).raw()) == 6
     assert json.loads((out / "study.json").read_text())["name"] == "toy"
+
+
+def test_the_understeer_report_takes_a_studys_base_and_best_setups(toy_study, tmp_path):
+    """``report understeer --study DIR``: the study's base set-up, then the best set-up of
+    each objective (toy_analysis.score is least at -1 deg camber and 90 kPa of the levels)."""
+    from fsae_mbs.report.cli import study_setups
+
+    study = load_study(toy_study())
+    run_study(study, tmp_path / "out", LocalPool(2), progress=False)
+    base, best = study_setups(tmp_path / "out")
+    assert base.front.static_camber_rad == 0.0 and best.name == "best min:score"
+    assert best.front.static_camber_rad == pytest.approx(-1.0 * 3.141592653589793 / 180)
+    assert best.front.tyre_pressure_pa == pytest.approx(90.0e3)

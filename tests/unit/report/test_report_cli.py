@@ -1,5 +1,5 @@
 """``fsae-mbs report understeer``: its options, and the refusals that come before any run
-(a study store, which the report cannot read yet; a bad set-up file, named)."""
+(a folder that holds no study; a bad set-up file, named)."""
 
 import pytest
 from support import REFERENCE_CAR
@@ -17,13 +17,12 @@ def test_setups_repeat_in_order():
     assert args.setup == ["a.toml", "b.toml"] and args.quick and args.out == "here"
 
 
-def test_study_store_is_refused_as_not_yet_available(tmp_path, capsys):
+def test_a_folder_without_a_study_is_refused_naming_it(tmp_path, capsys):
     out = tmp_path / "out"
     code = main(["report", "understeer", str(REFERENCE_CAR), "--study", str(tmp_path),
                  "--out", str(out)])  # fmt: skip
     assert code == 2
-    error = capsys.readouterr().err
-    assert "--study" in error and "not available yet" in error and "--setup" in error
+    assert str(tmp_path) in capsys.readouterr().err
     assert not out.exists()
 
 
