@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.lapsim.car import QuasiStaticCar
-from fsae_mbs.lapsim.tyre_limits import TyreLimits
+from fsae_mbs.lapsim.tyre_limits import CornerPeaks, cached_tyre_limits
 from fsae_mbs.vehicle import CORNERS
 
 N_SPEEDS = 61  #: speed nodes from 0 to the top of the grid
@@ -98,14 +98,12 @@ class GGVEnvelope:
         theta = np.linspace(0.0, 0.5 * np.pi, n_theta)
         limits = _build_tyre_limits(car, car.max_load_n(v_top))
         model = _Limits(car, limits)
-        ay_max, accel, brake, traction = {}, {}, {}, {}
-        v_grid = np.repeat(speeds[:, None], n_theta, axis=1)
-        for side, sign in (("left", 1.0), ("right", -1.0)):
-            ay_max[side] = model.cornering_limit(speeds, sign)
-            ay = sign * np.sin(theta)[None, :] * ay_max[side][:, None]
-            accel[side] = model.acceleration_limit(v_grid, ay)
-            brake[side] = model.braking_limit(v_grid, ay)
-            traction[side] = model.acceleration_limit(v_grid, ay, use_engine=False)
+        ay_max = model.cornering_limits(speeds)
+        ay = {
+            side: sign * np.sin(theta)[None, :] * ay_max[side][:, None]
+            for side, sign in (("left", 1.0), ("right", -1.0))
+        }
+        accel, traction, brake = model.grid_limits(speeds, ay)
         coast = car.resistance_n(speeds) / car.mass_kg
         return cls(
             car,
@@ -218,41 +216,56 @@ def build_envelope(vehicle, road_friction: float | None = None, **kwargs) -> GGV
 
 # -- the limits of one car ------------------------------------------------------------------
 def _build_tyre_limits(car: QuasiStaticCar, max_load_n: float) -> dict:
-    """One :class:`TyreLimits` per corner, shared where tyre and pressure are the same."""
-    cache: dict = {}
+    """One :class:`TyreLimits` per corner, shared where tyre and pressure are the same,
+    and kept across envelopes (:func:`cached_tyre_limits`)."""
+    shared: dict = {}
     limits = {}
     for corner in CORNERS:
         tyre, pressure = car.tyres[corner], car.tyre_pressure_pa[corner[0]]
         key = (id(tyre), pressure)
-        if key not in cache:
-            cache[key] = TyreLimits.build(tyre, pressure, max_load_n)
-        limits[corner] = cache[key]
+        if key not in shared:
+            shared[key] = cached_tyre_limits(tyre, pressure, max_load_n)
+        limits[corner] = shared[key]
     return limits
 
 
+class _SpeedTerms:
+    """What depends on the speed alone, found once per grid: resistance, drive force,
+    rotating masses, the coasting and the bracketing accelerations."""
+
+    def __init__(self, car: QuasiStaticCar, v):
+        self.v = v
+        self.resistance_n = car.resistance_n(v)
+        self.drive_n = car.drive.force_n(v)
+        self.front_wheels_kg, self.driven_kg = car.drive.rotating_masses_kg(v)
+        self.grip_bound = 4.0 * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
+
+
 class _Limits:
-    """Feasibility of a quasi-steady state ``(v, ax, ay)`` and the limits it implies."""
+    """Feasibility of a quasi-steady state ``(v, ax, ay)`` and the limits it implies.
+
+    Each limit is the largest acceleration (or deceleration) that the feasibility test
+    accepts, found by bisection; all the limits of one stage (cornering; then forward
+    acceleration, traction and braking over the whole grid) share one vectorised
+    bisection, so each step evaluates the car's loads and the tyres' peaks once.
+    """
 
     def __init__(self, car: QuasiStaticCar, limits: dict):
         self.car = car
-        self.limits = [limits[corner] for corner in CORNERS]
+        self.peaks = CornerPeaks([limits[corner] for corner in CORNERS])
 
     # -- per-tyre capacities ------------------------------------------------------------
-    def capacities(self, v, ax, ay):
-        """Lateral, traction and braking peaks of each tyre, shape (4, ...), N."""
+    def capacities(self, v, ax, ay, traction=True, braking=True):
+        """Lateral, traction and braking peaks of each tyre, shape (4, ...), N.
+
+        The traction or braking peaks are None when not asked for.
+        """
         state = self.car.corner_states(v, ax, ay)
-        fz, gamma = state["fz_n"], state["inclination_rad"]
-        positive = np.asarray(ay) >= 0.0
-        lateral = np.array(
-            [lim.lateral_peak_n(fz[i], gamma[i], positive) for i, lim in enumerate(self.limits)]
-        )
-        traction = np.array(
-            [lim.traction_peak_n(fz[i], gamma[i]) for i, lim in enumerate(self.limits)]
-        )
-        braking = np.array(
-            [lim.braking_peak_n(fz[i], gamma[i]) for i, lim in enumerate(self.limits)]
-        )
-        return lateral, traction, braking
+        weights = self.peaks.weights(state["fz_n"], state["inclination_rad"])
+        lateral = self.peaks.lateral_n(weights, np.asarray(ay) >= 0.0)
+        drive = self.peaks.traction_n(weights) if traction else None
+        brake = self.peaks.braking_n(weights) if braking else None
+        return lateral, drive, brake
 
     def lateral_use(self, lateral, ay):
         """Each axle's lateral force over its capacity, shape (2, ...)."""
@@ -265,10 +278,9 @@ class _Limits:
         return np.array([use_front, use_rear])
 
     # -- feasibility ----------------------------------------------------------------------
-    def drive_capacity(self, v, ax, ay):
+    def drive_capacity(self, lateral, traction, ay):
         """Largest total drive force the rear tyres can give (through the differential),
         and each axle's lateral use."""
-        lateral, traction, _ = self.capacities(v, ax, ay)
         use = self.lateral_use(lateral, ay)
         spare = np.sqrt(np.clip(1.0 - use[1] ** 2, 0.0, 1.0))
         left, right = traction[2] * spare, traction[3] * spare
@@ -283,27 +295,26 @@ class _Limits:
         bias = car.differential_bias_ratio
         return np.minimum(left + right, (1.0 + bias) * np.minimum(left, right))
 
-    def accel_feasible(self, v, ax, ay, use_engine=True):
+    def accel_feasible(self, terms: _SpeedTerms, ax, ay, caps, use_engine=True):
         """True where the car can accelerate at ``ax`` while turning at ``ay``.
 
         The rear tyres push the car and spin up the front wheels; the engine also spins up
         the rear wheels and its own inertia (:meth:`Drive.rotating_masses_kg`).
+        ``caps``: :meth:`capacities` at the state; ``use_engine`` may be an array.
         """
         car = self.car
-        front_wheels, driven = car.drive.rotating_masses_kg(v)
-        tyre_force = (car.mass_kg + front_wheels) * ax + car.resistance_n(v)
-        capacity, use = self.drive_capacity(v, ax, ay)
+        tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
+        capacity, use = self.drive_capacity(caps[0], caps[1], ay)
         ok = tyre_force <= capacity + FEASIBILITY_MARGIN
-        if use_engine:
-            ok &= tyre_force + driven * ax <= car.drive.force_n(v) + FEASIBILITY_MARGIN
+        engine_ok = tyre_force + terms.driven_kg * ax <= terms.drive_n + FEASIBILITY_MARGIN
+        ok &= engine_ok | ~np.asarray(use_engine, bool)
         return ok & (use[0] <= 1.0 + FEASIBILITY_MARGIN) & (use[1] <= 1.0 + FEASIBILITY_MARGIN)
 
-    def brake_feasible(self, v, decel, ay):
+    def brake_feasible(self, terms: _SpeedTerms, decel, ay, caps):
         """True where the car can decelerate at ``decel`` (> 0) while turning at ``ay``."""
         car = self.car
-        ax = -decel
-        force = np.maximum(car.mass_kg * decel - car.resistance_n(v), 0.0)
-        lateral, _, braking = self.capacities(v, ax, ay)
+        force = np.maximum(car.mass_kg * decel - terms.resistance_n, 0.0)
+        lateral, _, braking = caps
         use = self.lateral_use(lateral, ay)
         beta = car.brake_balance_front
         ok = (use[0] <= 1.0 + FEASIBILITY_MARGIN) & (use[1] <= 1.0 + FEASIBILITY_MARGIN)
@@ -315,41 +326,75 @@ class _Limits:
         return ok
 
     # -- limits -------------------------------------------------------------------------
-    def cornering_limit(self, speeds, sign):
-        """Largest |ay| at each speed with ax = 0, tyres carrying the resistance, m/s^2."""
+    def cornering_limits(self, speeds) -> dict:
+        """Largest |ay| at each speed with ax = 0, tyres carrying the resistance, m/s^2.
+
+        Returns ``{"left": ..., "right": ...}`` (magnitudes), both found in one bisection.
+        """
         car = self.car
-        grip_guess = 4.0 * (car.gravity + car.aero.downforce_n(speeds) / car.mass_kg)
-        low, high = np.zeros_like(speeds), grip_guess
+        sign = np.array([1.0, -1.0])[:, None]
+        v = np.broadcast_to(speeds, (2, speeds.size))
+        terms = _SpeedTerms(car, v)
+
+        def feasible(ay_abs):
+            ay = sign * ay_abs
+            caps = self.capacities(v, 0.0, ay, braking=False)
+            return self.accel_feasible(terms, 0.0, ay, caps, use_engine=False)
+
+        low, high = np.zeros(v.shape), terms.grip_bound
         for _ in range(8):  # make sure the upper bracket is infeasible
-            bad = self.accel_feasible(speeds, 0.0, sign * high, use_engine=False)
+            bad = feasible(high)
             if not bad.any():
                 break
             high = np.where(bad, 2.0 * high, high)
-        possible = self.accel_feasible(speeds, 0.0, 0.0, use_engine=False)
-        low = _bisect(
-            low, high, lambda ay: self.accel_feasible(speeds, 0.0, sign * ay, use_engine=False)
-        )
-        return np.where(possible, low, 0.0)
+        possible = feasible(np.zeros(v.shape))
+        limit = np.where(possible, _bisect(low, high, feasible), 0.0)
+        return {"left": limit[0], "right": limit[1]}
 
-    def acceleration_limit(self, v, ay, use_engine=True):
-        """Largest ax at ``(v, ay)``; the coasting value where nothing better is feasible.
+    def grid_limits(self, speeds, ay_by_side: dict) -> tuple[dict, dict, dict]:
+        """Forward acceleration (engine and tyres), traction (tyres alone) and braking
+        limits at every ``(speed, ay)`` of the grid, each ``{side: (nv, nt)}``, m/s^2.
 
-        Without ``use_engine`` the limit of the tyres alone (any drive torque available).
+        The largest ax (down to the coasting value where nothing better is feasible) and
+        the largest deceleration (>= the coasting deceleration). The tyres' limits are
+        found by one bisection (traction and braking rows side by side); the engine's
+        limit is linear in ax, ``(m + m_rot) ax + R <= F_drive``, so the forward limit
+        is the smaller of it and the traction limit, within the bracket ``[coast,
+        (F_drive - R) / m]`` the bisection over both would search. The brake-torque limit
+        never binds inside the braking bracket (its top is that limit).
         """
         car = self.car
-        coast = -car.resistance_n(v) / car.mass_kg
-        if use_engine:
-            high = (car.drive.force_n(v) - car.resistance_n(v)) / car.mass_kg
-        else:
-            high = 4.0 * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
-        return _bisect(coast, high, lambda ax: self.accel_feasible(v, ax, ay, use_engine))
+        sides = tuple(ay_by_side)
+        shape = ay_by_side[sides[0]].shape
+        v = np.broadcast_to(speeds[:, None], (len(sides), *shape))
+        ay = np.stack([ay_by_side[side] for side in sides])
+        terms = _SpeedTerms(car, v)
+        mass, resistance = car.mass_kg, terms.resistance_n
+        coast_accel, coast_decel = -resistance / mass, resistance / mass
+        low = np.concatenate([coast_accel, coast_decel])
+        high = np.concatenate([terms.grip_bound, coast_decel + car.max_brake_force_n() / mass])
+        n = len(sides)
 
-    def braking_limit(self, v, ay):
-        """Largest deceleration at ``(v, ay)`` (>= the coasting deceleration), m/s^2."""
-        car = self.car
-        coast = car.resistance_n(v) / car.mass_kg
-        high = coast + car.max_brake_force_n() / car.mass_kg
-        return _bisect(coast, high, lambda decel: self.brake_feasible(v, decel, ay))
+        def feasible(x):
+            ax, decel = x[:n], x[n:]
+            traction = self.accel_feasible(
+                terms, ax, ay, self.capacities(v, ax, ay, braking=False), use_engine=False
+            )
+            braking = self.brake_feasible(
+                terms, decel, ay, self.capacities(v, -decel, ay, traction=False)
+            )
+            return np.concatenate([traction, braking])
+
+        found = _bisect(low, high, feasible)
+        traction, brake = found[:n], found[n:]
+        engine = (terms.drive_n + FEASIBILITY_MARGIN - resistance) / (
+            mass + terms.front_wheels_kg + terms.driven_kg
+        )
+        top = (terms.drive_n - resistance) / mass
+        accel = np.maximum(coast_accel, np.minimum(np.minimum(traction, engine), top))
+        return tuple(
+            {side: table[s] for s, side in enumerate(sides)} for table in (accel, traction, brake)
+        )
 
 
 def _bisect(low, high, feasible):

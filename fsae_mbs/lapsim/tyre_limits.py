@@ -15,6 +15,7 @@ a given force can be found by interpolation too.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,6 +28,9 @@ N_SLIP_ANGLES = 81
 SLIP_RATIO_LIMIT = 0.40  #: slip ratios sampled in +- this range
 N_SLIP_RATIOS = 81
 N_USE = 41  #: nodes of the inverse tables, force / peak from -1 to 1
+CACHE_SIZE = 16  #: tables kept by :func:`cached_tyre_limits` (about 1 MB each)
+
+_CACHE: OrderedDict = OrderedDict()
 
 
 @dataclass(frozen=True, eq=False)
@@ -185,6 +189,120 @@ class TyreLimits:
     def _peak(self, name: str, weights) -> np.ndarray:
         """A peak force: interpolated friction coefficient times the load, N."""
         return _bilinear(self._friction[name], weights) * weights[4]
+
+
+class CornerPeaks:
+    """The peak tables of several tyres (one per corner) stacked for one look-up.
+
+    Gives the same numbers as each tyre's :meth:`TyreLimits.lateral_peak_n`,
+    :meth:`~TyreLimits.traction_peak_n` and :meth:`~TyreLimits.braking_peak_n` (the same
+    bilinear interpolation of friction times load), with the load and inclination weights
+    found once for all corners and all three peaks, and flat indices into the stacked
+    tables.
+
+    Parameters
+    ----------
+    limits : sequence of TyreLimits
+        One per corner, on the same (load, inclination) grid.
+    """
+
+    def __init__(self, limits):
+        first = limits[0]
+        for other in limits[1:]:
+            same = np.array_equal(other.loads_n, first.loads_n) and np.array_equal(
+                other.inclinations_rad, first.inclinations_rad
+            )
+            if not same:
+                raise ValueError("CornerPeaks needs tables on one (load, inclination) grid")
+        self.loads_n, self.inclinations_rad = first.loads_n, first.inclinations_rad
+        mu = [lim._friction for lim in limits]
+        # lateral: corner c, +Fy (0) or -Fy (1) -> block 2 c + direction
+        self._lateral = np.stack(
+            [m[name] for m in mu for name in ("fy_peak_positive", "fy_peak_negative")]
+        ).ravel()
+        self._traction = np.stack([m["fx_peak_traction"] for m in mu]).ravel()
+        self._braking = np.stack([m["fx_peak_braking"] for m in mu]).ravel()
+        self._corners = np.arange(len(limits))
+
+    def weights(self, fz, gamma):
+        """Grid weights of loads and inclinations of shape ``(n_corners, ...)``."""
+        fz, gamma = np.broadcast_arrays(np.asarray(fz, float), np.asarray(gamma, float))
+        i, fi = _grid_index(self.loads_n, fz)
+        j, fj = _grid_index(self.inclinations_rad, gamma)
+        load = np.clip(fz, 0.0, self.loads_n[-1])
+        corner = self._corners.reshape((-1,) + (1,) * (fz.ndim - 1))
+        return i * self.inclinations_rad.size + j, fi, fj, load, corner
+
+    def lateral_n(self, weights, positive) -> np.ndarray:
+        """Largest +Fy where ``positive``, else largest -Fy, of each corner, N (>= 0)."""
+        block = 2 * weights[4] + np.where(positive, 0, 1)
+        return self._look_up(self._lateral, block, weights)
+
+    def traction_n(self, weights) -> np.ndarray:
+        """Largest driving force of each corner, N."""
+        return self._look_up(self._traction, weights[4], weights)
+
+    def braking_n(self, weights) -> np.ndarray:
+        """Largest braking force of each corner (>= 0), N."""
+        return self._look_up(self._braking, weights[4], weights)
+
+    def _look_up(self, flat_table, block, weights) -> np.ndarray:
+        cell, fi, fj, load, _ = weights
+        ng = self.inclinations_rad.size
+        base = block * (self.loads_n.size * ng) + cell
+        t00, t01 = flat_table.take(base), flat_table.take(base + 1)
+        t10, t11 = flat_table.take(base + ng), flat_table.take(base + ng + 1)
+        mu = (t00 * (1 - fj) + t01 * fj) * (1 - fi) + (t10 * (1 - fj) + t11 * fj) * fi
+        return mu * load
+
+
+def cached_tyre_limits(tyre, pressure_pa: float | None, max_load_n: float) -> TyreLimits:
+    """:meth:`TyreLimits.build`, reused while tyre, pressure and largest load are the same.
+
+    A set-up study changes the tables only through the tyre pressure (and the road,
+    which scales the tyre's coefficients), so most new set-ups find theirs here. Tyres
+    are matched by their content (:func:`tyre_fingerprint`); a tyre without one is built
+    every time. The last :data:`CACHE_SIZE` tables are kept, read-only.
+    """
+    fingerprint = tyre_fingerprint(tyre)
+    if fingerprint is None:
+        return TyreLimits.build(tyre, pressure_pa, max_load_n)
+    grid = (N_LOADS, INCLINATION_LIMIT_RAD, N_INCLINATIONS, SLIP_ANGLE_LIMIT_RAD,
+            N_SLIP_ANGLES, SLIP_RATIO_LIMIT, N_SLIP_RATIOS, N_USE)  # fmt: skip
+    key = (fingerprint, pressure_pa, float(max_load_n), grid)
+    limits = _CACHE.get(key)
+    if limits is None:
+        limits = TyreLimits.build(tyre, pressure_pa, max_load_n)
+        for value in vars(limits).values():
+            if isinstance(value, np.ndarray):
+                value.flags.writeable = False
+        for table in limits._friction.values():
+            table.flags.writeable = False
+        _CACHE[key] = limits
+        while len(_CACHE) > CACHE_SIZE:
+            _CACHE.popitem(last=False)
+    _CACHE.move_to_end(key)
+    return limits
+
+
+def tyre_fingerprint(tyre) -> tuple | None:
+    """What decides a :class:`~fsae_mbs.tyre.Pac2002Tyre`'s forces, as a hashable key.
+
+    Every coefficient (road friction is in LMUX/LMUY), the formula version, the use mode,
+    the pressure model and the side it is mounted on; None for any other kind of tyre.
+    """
+    from fsae_mbs.tyre.pac2002 import Pac2002Tyre
+
+    if type(tyre) is not Pac2002Tyre:
+        return None
+    return (
+        tuple(sorted(tyre.coefficients.items())),
+        tyre.fittyp,
+        tyre.use_mode,
+        tyre.has_pressure_model,
+        tyre.tyre_side,
+        tyre.mirrored,
+    )
 
 
 def _evaluation_loads(loads: np.ndarray) -> np.ndarray:
