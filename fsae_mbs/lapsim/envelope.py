@@ -18,7 +18,7 @@ Each tyre's limits come from its PAC2002 peaks at its own load and camber
 (:class:`~fsae_mbs.lapsim.tyre_limits.TyreLimits`); a tyre's longitudinal and lateral
 use combine on a friction ellipse between its pure-slip peaks, and the two tyres of an
 axle share its lateral force in proportion to their peaks. Loads depend on ``ax``, so each
-limit is found by bisection on ``ax`` over the feasibility test.
+limit is the boundary of the feasibility test, found by a bracketing search on ``ax``.
 """
 
 from __future__ import annotations
@@ -34,7 +34,8 @@ from fsae_mbs.vehicle import CORNERS
 
 N_SPEEDS = 61  #: speed nodes from 0 to the top of the grid
 N_THETA = 25  #: lateral-use nodes, theta from 0 to pi/2
-BISECTION_STEPS = 40
+TOLERANCE = 1e-10  #: width of the final bracket of every limit, m/s^2
+ITP_K1, ITP_SLACK = 0.1, 1  #: truncation factor (per bracket width) and steps beyond bisection
 FEASIBILITY_MARGIN = 1e-9
 
 
@@ -240,14 +241,22 @@ class _SpeedTerms:
         self.front_wheels_kg, self.driven_kg = car.drive.rotating_masses_kg(v)
         self.grip_bound = 4.0 * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
 
+    def take(self, index) -> _SpeedTerms:
+        """The terms at ``index`` of the flattened speeds."""
+        out = object.__new__(_SpeedTerms)
+        for name, value in vars(self).items():
+            setattr(out, name, np.ravel(value)[index])
+        return out
+
 
 class _Limits:
     """Feasibility of a quasi-steady state ``(v, ax, ay)`` and the limits it implies.
 
     Each limit is the largest acceleration (or deceleration) that the feasibility test
-    accepts, found by bisection; all the limits of one stage (cornering; then forward
-    acceleration, traction and braking over the whole grid) share one vectorised
-    bisection, so each step evaluates the car's loads and the tyres' peaks once.
+    accepts (where its margin, the smallest slack, is >= 0), found by a bracketing search;
+    all the limits of one stage (cornering; then traction and braking over the whole
+    grid) share one vectorised search, so each step evaluates the car's loads and the
+    tyres' peaks once.
     """
 
     def __init__(self, car: QuasiStaticCar, limits: dict):
@@ -295,61 +304,64 @@ class _Limits:
         bias = car.differential_bias_ratio
         return np.minimum(left + right, (1.0 + bias) * np.minimum(left, right))
 
-    def accel_feasible(self, terms: _SpeedTerms, ax, ay, caps, use_engine=True):
-        """True where the car can accelerate at ``ax`` while turning at ``ay``.
+    def accel_margin(self, terms: _SpeedTerms, ax, ay, caps, use_engine=True):
+        """How far the car is inside its limits accelerating at ``ax`` while turning at
+        ``ay``: >= 0 exactly where it can (the smallest slack, forces over the weight).
 
         The rear tyres push the car and spin up the front wheels; the engine also spins up
         the rear wheels and its own inertia (:meth:`Drive.rotating_masses_kg`).
-        ``caps``: :meth:`capacities` at the state; ``use_engine`` may be an array.
+        ``caps``: :meth:`capacities` at the state.
         """
         car = self.car
         tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
         capacity, use = self.drive_capacity(caps[0], caps[1], ay)
-        ok = tyre_force <= capacity + FEASIBILITY_MARGIN
-        engine_ok = tyre_force + terms.driven_kg * ax <= terms.drive_n + FEASIBILITY_MARGIN
-        ok &= engine_ok | ~np.asarray(use_engine, bool)
-        return ok & (use[0] <= 1.0 + FEASIBILITY_MARGIN) & (use[1] <= 1.0 + FEASIBILITY_MARGIN)
+        margin = (capacity + FEASIBILITY_MARGIN - tyre_force) / car.weight_n
+        if use_engine:
+            engine = terms.drive_n + FEASIBILITY_MARGIN - tyre_force - terms.driven_kg * ax
+            margin = np.minimum(margin, engine / car.weight_n)
+        return np.minimum(margin, 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1]))
 
-    def brake_feasible(self, terms: _SpeedTerms, decel, ay, caps):
-        """True where the car can decelerate at ``decel`` (> 0) while turning at ``ay``."""
+    def brake_margin(self, terms: _SpeedTerms, decel, ay, caps):
+        """As :meth:`accel_margin`, decelerating at ``decel`` (> 0) while turning at ``ay``."""
         car = self.car
         force = np.maximum(car.mass_kg * decel - terms.resistance_n, 0.0)
         lateral, _, braking = caps
         use = self.lateral_use(lateral, ay)
         beta = car.brake_balance_front
-        ok = (use[0] <= 1.0 + FEASIBILITY_MARGIN) & (use[1] <= 1.0 + FEASIBILITY_MARGIN)
-        ok &= force <= car.max_brake_force_n() + FEASIBILITY_MARGIN
+        margin = 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1])
+        slack = car.max_brake_force_n() + FEASIBILITY_MARGIN - force
         for index, share in ((0, beta), (1, beta), (2, 1.0 - beta), (3, 1.0 - beta)):
             axle_use = use[index // 2]
             spare = braking[index] * np.sqrt(np.clip(1.0 - axle_use**2, 0.0, 1.0))
-            ok &= 0.5 * share * force <= spare + FEASIBILITY_MARGIN
-        return ok
+            slack = np.minimum(slack, spare + FEASIBILITY_MARGIN - 0.5 * share * force)
+        return np.minimum(margin, slack / car.weight_n)
 
     # -- limits -------------------------------------------------------------------------
     def cornering_limits(self, speeds) -> dict:
         """Largest |ay| at each speed with ax = 0, tyres carrying the resistance, m/s^2.
 
-        Returns ``{"left": ..., "right": ...}`` (magnitudes), both found in one bisection.
+        Returns ``{"left": ..., "right": ...}`` (magnitudes), both found in one search.
         """
         car = self.car
-        sign = np.array([1.0, -1.0])[:, None]
-        v = np.broadcast_to(speeds, (2, speeds.size))
-        terms = _SpeedTerms(car, v)
+        sign = np.repeat([1.0, -1.0], speeds.size)
+        terms = _SpeedTerms(car, np.tile(speeds, 2))
 
-        def feasible(ay_abs):
-            ay = sign * ay_abs
-            caps = self.capacities(v, 0.0, ay, braking=False)
-            return self.accel_feasible(terms, 0.0, ay, caps, use_engine=False)
+        def margin(ay_abs, index):
+            ay, at = sign[index] * ay_abs, terms.take(index)
+            caps = self.capacities(at.v, 0.0, ay, braking=False)
+            return self.accel_margin(at, 0.0, ay, caps, use_engine=False)
 
-        low, high = np.zeros(v.shape), terms.grip_bound
+        everywhere = np.arange(sign.size)
+        low, high = np.zeros(sign.size), terms.grip_bound
+        at_high = margin(high, everywhere)
         for _ in range(8):  # make sure the upper bracket is infeasible
-            bad = feasible(high)
+            bad = at_high >= 0.0
             if not bad.any():
                 break
             high = np.where(bad, 2.0 * high, high)
-        possible = feasible(np.zeros(v.shape))
-        limit = np.where(possible, _bisect(low, high, feasible), 0.0)
-        return {"left": limit[0], "right": limit[1]}
+            at_high = np.where(bad, margin(high, everywhere), at_high)
+        limit = _largest_feasible(low, high, margin, margin(low, everywhere), at_high)
+        return {"left": limit[: speeds.size], "right": limit[speeds.size :]}
 
     def grid_limits(self, speeds, ay_by_side: dict) -> tuple[dict, dict, dict]:
         """Forward acceleration (engine and tyres), traction (tyres alone) and braking
@@ -357,10 +369,10 @@ class _Limits:
 
         The largest ax (down to the coasting value where nothing better is feasible) and
         the largest deceleration (>= the coasting deceleration). The tyres' limits are
-        found by one bisection (traction and braking rows side by side); the engine's
+        found by one search (traction and braking rows side by side); the engine's
         limit is linear in ax, ``(m + m_rot) ax + R <= F_drive``, so the forward limit
         is the smaller of it and the traction limit, within the bracket ``[coast,
-        (F_drive - R) / m]`` the bisection over both would search. The brake-torque limit
+        (F_drive - R) / m]`` a search over both would scan. The brake-torque limit
         never binds inside the braking bracket (its top is that limit).
         """
         car = self.car
@@ -374,18 +386,23 @@ class _Limits:
         low = np.concatenate([coast_accel, coast_decel])
         high = np.concatenate([terms.grip_bound, coast_decel + car.max_brake_force_n() / mass])
         n = len(sides)
+        flat_terms, flat_ay, size = terms.take(slice(None)), ay.ravel(), ay.size
 
-        def feasible(x):
-            ax, decel = x[:n], x[n:]
-            traction = self.accel_feasible(
-                terms, ax, ay, self.capacities(v, ax, ay, braking=False), use_engine=False
-            )
-            braking = self.brake_feasible(
-                terms, decel, ay, self.capacities(v, -decel, ay, traction=False)
-            )
-            return np.concatenate([traction, braking])
+        def margin(x, index):
+            out = np.empty(x.shape)
+            accel = index < size  # traction elements first, then the braking ones
+            at = flat_terms.take(index[accel])
+            ax, ay_at = x[accel], flat_ay[index[accel]]
+            caps = self.capacities(at.v, ax, ay_at, braking=False)
+            out[accel] = self.accel_margin(at, ax, ay_at, caps, use_engine=False)
+            brake = ~accel
+            at = flat_terms.take(index[brake] - size)
+            decel, ay_at = x[brake], flat_ay[index[brake] - size]
+            caps = self.capacities(at.v, -decel, ay_at, traction=False)
+            out[brake] = self.brake_margin(at, decel, ay_at, caps)
+            return out
 
-        found = _bisect(low, high, feasible)
+        found = _largest_feasible(low.ravel(), high.ravel(), margin).reshape(low.shape)
         traction, brake = found[:n], found[n:]
         engine = (terms.drive_n + FEASIBILITY_MARGIN - resistance) / (
             mass + terms.front_wheels_kg + terms.driven_kg
@@ -397,16 +414,55 @@ class _Limits:
         )
 
 
-def _bisect(low, high, feasible):
-    """Element-wise largest value in ``[low, high]`` that ``feasible`` accepts.
+def _largest_feasible(low, high, margin, at_low=None, at_high=None):
+    """Element-wise largest ``x`` in ``[low, high]`` with ``margin(x, index) >= 0``, to
+    :data:`TOLERANCE` (the feasible side of the last bracket).
 
-    ``low`` is taken as feasible and ``high`` as not; :data:`BISECTION_STEPS` halvings.
+    ``low``, ``high``: 1-D; ``margin(x, index)`` evaluates the elements ``index`` at ``x``
+    (only those not yet converged are asked). It is continuous, >= 0 at the low end and
+    < 0 at the high end (an element infeasible at ``low`` returns ``low``; one feasible
+    at ``high`` returns ``high``). The ITP method (interpolate, truncate, project;
+    Oliveira and Takahashi, ACM TOMS 47, 2021): false position steered towards the
+    midpoint, so that the bracket always holds the boundary and needs at most
+    :data:`ITP_SLACK` steps more than bisection, while smooth margins converge
+    superlinearly.
     """
-    for _ in range(BISECTION_STEPS):
-        mid = 0.5 * (low + high)
-        ok = feasible(mid)
-        low, high = np.where(ok, mid, low), np.where(ok, high, mid)
-    return low
+    low, high = np.array(low, float), np.array(high, float)
+    everywhere = np.arange(low.size)
+    f_low = margin(low, everywhere) if at_low is None else at_low
+    f_high = margin(high, everywhere) if at_high is None else at_high
+    start_low, start_high = f_low < 0.0, f_high >= 0.0
+    result = np.where(start_high, high, low)
+    active = np.flatnonzero(~(start_low | start_high) & (high - low > TOLERANCE))
+    low, high, f_low, f_high = low[active], high[active], f_low[active], f_high[active]
+    epsilon = 0.5 * TOLERANCE
+    width = high - low
+    n_max = int(np.ceil(np.log2(max(float(width.max(initial=0.0)), TOLERANCE) / TOLERANCE)))
+    n_max += ITP_SLACK
+    k1 = ITP_K1 / np.maximum(width, TOLERANCE)
+    for j in range(n_max):
+        if active.size == 0:
+            break
+        width = high - low
+        middle = 0.5 * (low + high)
+        radius = epsilon * 2.0 ** (n_max - j) - 0.5 * width
+        falsi = (f_high * low - f_low * high) / (f_high - f_low)
+        sign = np.sign(middle - falsi)
+        delta = k1 * width**2
+        truncated = np.where(delta <= np.abs(middle - falsi), falsi + sign * delta, middle)
+        x = np.where(np.abs(truncated - middle) <= radius, truncated, middle - sign * radius)
+        f = margin(x, active)
+        ok = f >= 0.0
+        low, f_low = np.where(ok, x, low), np.where(ok, f, f_low)
+        high, f_high = np.where(ok & (f > 0.0), high, x), np.where(ok, f_high, f)
+        done = high - low <= TOLERANCE
+        result[active[done]] = low[done]
+        keep = ~done
+        active, low, high, f_low, f_high, k1 = (
+            a[keep] for a in (active, low, high, f_low, f_high, k1)
+        )
+    result[active] = low
+    return result
 
 
 def _cornering_speed(speeds, ay_max, kappa_abs):
