@@ -377,6 +377,9 @@ class _Passes:
             capped = new >= v_limit[i + 1]
             if capped:
                 new = v_limit[i + 1]
+            if cut <= 0.0:
+                new = self._within_limits("ax_accel_m_per_s2", i + 1, v, a1, new, step)
+                capped = capped and new >= v_limit[i + 1]
             if cut > 0.0:
                 cut -= 2.0 * step / (v + new) if v + new > 0.0 else cut
             new_gear = self._gear(new)
@@ -388,6 +391,50 @@ class _Passes:
                 gear = new_gear  # no gear hunting: a downshift needs a clear drop in speed
             out[i + 1] = v = new
         return np.array(out)
+
+    def _within_limits(self, name, end, v, a_start, new, step, iterations=50):
+        """The step's end speed, lowered where its acceleration exceeds both ends' limits.
+
+        The predictor-corrector takes the end limit at the predicted speed; where the
+        speed reached differs (above all where it is capped at a rising cornering limit,
+        where the limit with the tyres' lateral grip used up is near zero), the step's
+        constant acceleration ``(new^2 - v^2) / (2 ds)`` can exceed the limit at both of
+        its ends. There the end speed solves the trapezoidal step itself,
+        ``new^2 = v^2 + (a_start + a_end(new)) ds`` (the largest root, by bisection), so
+        that the step's acceleration is the mean of the limits at the speeds reached.
+
+        Parameters
+        ----------
+        name : str
+            The envelope table: ``"ax_accel_m_per_s2"`` (forward pass) or
+            ``"ax_brake_m_per_s2"`` (backward pass, decelerations).
+        end : int
+            Point at the step's end (in the pass's direction).
+        v, a_start : float
+            Speed and limit at the step's start, m/s and m/s^2.
+        new : float
+            End speed from the predictor-corrector (capped), m/s.
+        step : float
+            Step length, m.
+        """
+        rate = (new * new - v * v) / (2.0 * step)
+        if rate <= a_start or rate <= self.limit(name, end, new):
+            return new
+
+        def slack(u):  # >= 0 where u is within the trapezoidal step
+            return v * v + (a_start + self.limit(name, end, u)) * step - u * u
+
+        w = v * v + 2.0 * min(a_start, self.limit(name, end, new)) * step
+        low, high = math.sqrt(w) if w > 0.0 else 0.0, new
+        if slack(low) < 0.0:
+            return low  # the limits rise with speed here: the smaller end limit holds
+        for _ in range(iterations):
+            middle = 0.5 * (low + high)
+            if slack(middle) >= 0.0:
+                low = middle
+            else:
+                high = middle
+        return low
 
     def backward(self, v_end: float) -> np.ndarray:
         """Braking-limited speeds, integrated from the end towards the start."""
@@ -403,6 +450,7 @@ class _Passes:
             new = math.sqrt(v * v + (d1 + d2) * step)
             if new > v_limit[i]:
                 new = v_limit[i]
+            new = self._within_limits("ax_brake_m_per_s2", i, v, d1, new, step)
             out[i] = v = new
         return np.array(out)
 

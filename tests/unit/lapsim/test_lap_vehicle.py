@@ -137,7 +137,8 @@ def test_fsg_centreline_laps(envelope):
 def check_inside_envelope(result):
     """No point beyond the cornering limit or the g-g-v envelope.
 
-    The passes integrate each step with the mean of the limits at its two ends, so a
+    The passes integrate each step with the mean of the limits at its two ends (at the
+    speeds reached, also where the speed is capped at a rising cornering limit), so a
     step's constant acceleration stays within the larger of the two points' limits.
     """
     speed, ay = result.speed_m_per_s, result.ay_m_per_s2
@@ -152,11 +153,18 @@ def check_inside_envelope(result):
     following = np.roll(speed, -1)[: ds.size]
     step = (following**2 - speed[: ds.size] ** 2) / (2 * ds)
     accel_next, brake_next = np.roll(accel, -1)[: ds.size], np.roll(brake, -1)[: ds.size]
-    # 0.01 m/s^2: at the cornering limit the traction limit falls to zero steeply with a_y;
-    # re-evaluated here at the recorded a_y, the reference car's autocross steps exceed it
-    # by up to 6 mm/s^2 at its limit corners (with the corrected anti-roll law)
-    assert np.all(step <= np.maximum(accel[: ds.size], accel_next) + 1e-2)
-    assert np.all(-step <= np.maximum(brake[: ds.size], brake_next) + 1e-2)
+    # 1e-6 m/s^2: the interpolation of the limits between the pass and ax_limits
+    assert np.all(step <= np.maximum(accel[: ds.size], accel_next) + 1e-6)
+    assert np.all(-step <= np.maximum(brake[: ds.size], brake_next) + 1e-6)
+
+
+@pytest.mark.parametrize("path", [AUTOCROSS, FSG], ids=["autocross", "fsg"])
+def test_laps_stay_inside_the_envelope_on_the_fsae_road(vehicle, tyre, path):
+    """On the FSAE road (0.75) the autocross follows rising cornering limits at a_y max,
+    where the traction left is near zero: the steps there must not accelerate beyond it
+    (they did by up to 6 mm/s^2 when the end of a capped step kept the predictor's limit)."""
+    road = GGVEnvelope.build(QuasiStaticCar.from_vehicle(vehicle, 0.75, tyre=tyre))
+    check_inside_envelope(simulate_lap(road, load_track(path)))
 
 
 def test_autocross_lap_channels(autocross_lap):
