@@ -65,7 +65,15 @@ def _register_lap(subparsers) -> None:
         "--vary",
         metavar="KEY=LOW:HIGH:N",
         help="lap time over a range of one set-up parameter, e.g. "
-        "front.spring_rate_n_per_m=40000:80000:5 (or KEY=a,b,c)",
+        "front.spring_rate_n_per_m=40000:80000:5 (or KEY=a,b,c); a one-factor set-up "
+        "study of the lap underneath",
+    )
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="run the --vary cases on N local worker processes (default: in this process)",
     )
     parser.set_defaults(handler=_run_lap)
 
@@ -76,7 +84,7 @@ def _run_lap(args: argparse.Namespace) -> int:
 
     from fsae_mbs.lapsim.command import format_report, run_lap_command
 
-    report = run_lap_command(**common_arguments(args), vary=args.vary)
+    report = run_lap_command(**common_arguments(args), vary=args.vary, workers=args.workers)
     print(json.dumps(report, indent=2) if args.json else format_report(report))
     if report["status"] != "passed":
         print(f"fsae-mbs lap: error: {report['reason']}", file=sys.stderr)

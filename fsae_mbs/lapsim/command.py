@@ -4,12 +4,19 @@ The report is the lap :class:`~fsae_mbs.result.Outcome`'s JSON (the lap summary 
 in its keys, ``lap_time_s``, ``max_speed_kph``, plus ``status``, ``reason`` and the hashes)
 with the variation, the plots and the wall time; :func:`format_report` renders it as a
 readable table.
+
+``--vary`` is a shortcut for a one-factor set-up study of the lap
+(:func:`variation_study`, docs/studies.md): the same cases, case ids and records as
+``fsae-mbs study run`` of that factor, run in this process (or on a local pool of
+``--workers`` processes) into a temporary store.
 """
 
 from __future__ import annotations
 
 import math
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -31,6 +38,7 @@ def run_lap_command(
     step_m: float = 0.5,
     vary: str | None = None,
     plot_dir=None,
+    workers: int | None = None,
 ) -> dict:
     """Run the lap (and a set-up variation) and return the report dict.
 
@@ -45,6 +53,9 @@ def run_lap_command(
         ``"KEY=LOW:HIGH:N"`` or ``"KEY=a,b,c"``, KEY a dotted set-up parameter.
     plot_dir : path-like, optional
         Folder for the baseline lap's outcome: plots, channel CSV files and summary JSON.
+    workers : int, optional
+        Run the variation's cases on this many local worker processes (default: one
+        after another in this process).
     """
     start = time.perf_counter()
     setup = load_setup(setup_path) if setup_path else None
@@ -53,7 +64,10 @@ def run_lap_command(
     outcome = run_lap(vehicle, track)
     report = outcome.to_json()
     if vary and outcome.passed:
-        report["variation"] = _variation(vehicle, track, vary)
+        key, values = parse_variation(vary)
+        study = variation_study(key, values, vehicle_dir, track_path, setup_path, road_friction,
+                                step_m)  # fmt: skip
+        report["variation"] = run_variation(study, workers)
     if plot_dir and outcome.passed:
         files = outcome.save(plot_dir)
         report["plots"] = [str(path) for path in files if path.suffix == ".png"]
@@ -95,30 +109,97 @@ def _number_or_text(value: str):
         return value
 
 
-def _variation(vehicle, track, text: str) -> dict:
-    key, values = parse_variation(text)
-    if key not in vehicle.setup.parameter_names():
-        known = ", ".join(vehicle.setup.parameter_names())
-        raise InputError(f"unknown set-up parameter (known: {known})", key=key)
-    rows = []
-    for value in values:
-        setup = vehicle.setup.with_values({key: value})
-        outcome = run_lap(vehicle.with_setup(setup), track)
-        if not outcome.passed:
-            rows.append({"value": value, "status": outcome.status.value, "reason": outcome.reason})
-            continue
-        rows.append(
-            {
-                "value": value,
-                "lap_time_s": outcome.summary["lap_time_s"],
-                "sector_times_s": outcome.summary["sector_times_s"],
-                "max_lat_acc_g": outcome.summary["max_lat_acc_g"],
-            }
-        )
-    out = {"parameter": key, "runs": rows}
-    if key.split(".")[-1] in NO_EFFECT:
-        out["note"] = f"{key} has no effect in the quasi-static model"
+def variation_study(
+    key: str,
+    values,
+    vehicle_dir,
+    track_path,
+    setup_path=None,
+    road_friction: float | None = None,
+    step_m: float = 0.5,
+):
+    """The one-factor study of the quasi-static lap that ``--vary KEY=...`` runs.
+
+    One factor ``key`` with ``values`` as its levels, each run once (a full factorial of
+    one factor), objective the lap time.
+
+    Parameters
+    ----------
+    key : str
+        Dotted set-up parameter.
+    values : list
+        Its levels (file units).
+    vehicle_dir, track_path, setup_path : path-like
+    road_friction : float, optional
+        Default: the vehicle's road.
+    step_m : float
+        Track resolution, m.
+
+    Raises
+    ------
+    InputError
+        Naming ``--vary`` for an unknown parameter or a level outside its range.
+    """
+    from fsae_mbs.studies.study_file import study_from_dict
+
+    vehicle = {"folder": str(Path(vehicle_dir).resolve())}
+    if setup_path is not None:
+        vehicle["setup"] = str(Path(setup_path).resolve())
+    if road_friction is not None:
+        vehicle["road_friction"] = float(road_friction)
+    data = {
+        "schema_version": 1,
+        "name": "vary-" + key.replace(".", "-"),
+        "description": f"fsae-mbs lap --vary {key}",
+        "vehicle": vehicle,
+        "analysis": {"kind": "lap", "track": str(Path(track_path).resolve()), "step_m": step_m},
+        "objectives": [{"metric": "lap_time_s"}],
+        "factors": [{"key": key, "levels": list(values)}],
+        "design": {"type": "full_factorial"},
+    }
+    return study_from_dict(data, Path.cwd() / "--vary")
+
+
+def run_variation(study, workers: int | None = None) -> dict:
+    """Run a :func:`variation_study` and return the report's ``variation`` entry.
+
+    Parameters
+    ----------
+    study : Study
+        One factor.
+    workers : int, optional
+        Local worker processes; default: in this process.
+    """
+    from fsae_mbs.studies.executors import InProcess, LocalPool
+    from fsae_mbs.studies.runner import run_study
+
+    (factor,) = study.factors
+    executor = InProcess() if workers is None else LocalPool(workers=workers)
+    with tempfile.TemporaryDirectory(prefix="fsae-mbs-vary-") as out:
+        summary = run_study(study, out, executor, progress=False, keep_records=True)
+    by_value = {record.factors[factor.name]: record for record in summary.records}
+    rows = [_variation_row(value, by_value[value]) for value in factor.levels]
+    out = {"parameter": factor.name, "runs": rows}
+    if factor.name.split(".")[-1] in NO_EFFECT:
+        out["note"] = f"{factor.name} has no effect in the quasi-static model"
     return out
+
+
+def _variation_row(value, record) -> dict:
+    if record.status != "passed":
+        return {"value": value, "status": record.status, "reason": record.reason}
+    metrics = record.metrics
+    sectors = sorted(
+        (int(name.rpartition(".")[2]), time)
+        for name, time in metrics.items()
+        if name.startswith("sector_time_s.")
+    )
+    return {
+        "value": value,
+        "lap_time_s": metrics["lap_time_s"],
+        "sector_times_s": [time for _, time in sectors],
+        "max_lat_acc_g": metrics["max_lat_acc_g"],
+    }
 
 
 def format_report(report: dict) -> str:

@@ -114,6 +114,8 @@ class LapResult:
             "min_speed_kph": float(speed.min() / KPH),
             "mean_speed_kph": float(length / self.lap_time_s / KPH),
             "sector_times_s": self.sector_times_s,
+            # the same by sector number, as study metrics ``sector_time_s.1``, ...
+            "sector_time_s": {str(i + 1): t for i, t in enumerate(self.sector_times_s)},
             "max_lat_acc_g": float(np.abs(self.ay_m_per_s2).max() / g),
             "max_long_acc_g": float(self.ax_m_per_s2.max() / g),
             "max_brake_g": float(-self.ax_m_per_s2.min() / g),

@@ -20,6 +20,7 @@ _EXPORTS = {
     "run_analysis": "fsae_mbs.studies.analyses",
     "run_study": "fsae_mbs.studies.runner",
     "LocalPool": "fsae_mbs.studies.executors",
+    "InProcess": "fsae_mbs.studies.executors",
     "DaskExecutor": "fsae_mbs.studies.executors",
     "StudyReader": "fsae_mbs.studies.store",
     "StudyStore": "fsae_mbs.studies.store",

@@ -61,6 +61,26 @@ class _Running:
     attempt: int
 
 
+class InProcess:
+    """Every case in this process, one after another, without a time limit.
+
+    For small studies of fast analyses (``fsae-mbs lap --vary``), where a process per
+    case costs more than the case, and where the cases share what the analysis caches
+    (the lap's tyre tables). A case that raises is still an error record.
+    """
+
+    time_limit_s = None
+
+    @property
+    def label(self) -> str:
+        return "in this process"
+
+    def map(self, tasks: Iterable[CaseTask]) -> Iterator[CaseRecord]:
+        """Run the tasks in order; yields each case's record."""
+        for task in tasks:
+            yield evaluate(task)
+
+
 class LocalPool:
     """Up to ``workers`` cases at a time, each in a fresh process on this machine.
 

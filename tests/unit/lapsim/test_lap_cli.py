@@ -66,6 +66,34 @@ def test_vary_a_set_up_parameter(capsys):
     assert len(set(times)) == 3
 
 
+def test_vary_is_a_one_factor_study(capsys, tmp_path):
+    """``--vary`` runs the one-factor study of the lap: a study file of the same factor,
+    run by the study engine, gives the same lap time for every level, to the last digit
+    (rear pressure moves the acceleration run's traction, so the levels differ)."""
+    from fsae_mbs.studies import InProcess, StudyReader, load_study, run_study
+
+    track = TRACKS / "fsae_acceleration.csv"
+    levels = [70.0, 90.0]
+    report = run_json(capsys, track, VEHICLE, "--vary", "rear.tyre_pressure_kpa=70,90")
+    study_file = tmp_path / "rear_pressure.toml"
+    study_file.write_text(
+        "schema_version = 1\n"
+        f"[vehicle]\nfolder = {str(VEHICLE)!r}\n"
+        f"[analysis]\nkind = 'lap'\ntrack = {str(track)!r}\nstep_m = 0.5\n"
+        "[[objectives]]\nmetric = 'lap_time_s'\n"
+        f"[[factors]]\nkey = 'rear.tyre_pressure_kpa'\nlevels = {levels}\n"
+    )
+    run_study(load_study(study_file), tmp_path / "run", InProcess(), progress=False)
+    table = StudyReader(tmp_path / "run").table().sort_values("rear.tyre_pressure_kpa")
+    assert table["rear.tyre_pressure_kpa"].tolist() == levels
+    vary_times = [run["lap_time_s"] for run in report["variation"]["runs"]]
+    assert vary_times[0] != vary_times[1]
+    assert table["min:lap_time_s"].tolist() == vary_times
+    pooled = run_json(capsys, track, VEHICLE, "--vary", "rear.tyre_pressure_kpa=70,90",
+                      "--workers", 2)  # fmt: skip
+    assert pooled["variation"] == report["variation"]
+
+
 def test_vary_a_parameter_the_model_does_not_see(capsys):
     report = run_json(capsys, TRACKS / "fsae_acceleration.csv", VEHICLE, "--vary",
                       "front.damper_clicks=C13 R13,C55 R55")  # fmt: skip
