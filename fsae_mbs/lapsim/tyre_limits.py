@@ -15,8 +15,13 @@ a given force can be found by interpolation too.
 
 from __future__ import annotations
 
+import hashlib
+import os
+import tempfile
 from collections import OrderedDict
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 
@@ -28,7 +33,10 @@ N_SLIP_ANGLES = 81
 SLIP_RATIO_LIMIT = 0.40  #: slip ratios sampled in +- this range
 N_SLIP_RATIOS = 81
 N_USE = 41  #: nodes of the inverse tables, force / peak from -1 to 1
-CACHE_SIZE = 16  #: tables kept by :func:`cached_tyre_limits` (about 1 MB each)
+CACHE_SIZE = 16  #: tables kept in memory by :func:`cached_tyre_limits` (about 1 MB each)
+#: Environment variable naming the folder of the tables kept on disk ("off": none kept);
+#: default ``$XDG_CACHE_HOME/fsae_mbs/tyre_limits`` (``~/.cache`` without it).
+CACHE_ENV = "FSAE_MBS_CACHE"
 
 _CACHE: OrderedDict = OrderedDict()
 
@@ -262,7 +270,10 @@ def cached_tyre_limits(tyre, pressure_pa: float | None, max_load_n: float) -> Ty
     A set-up study changes the tables only through the tyre pressure (and the road,
     which scales the tyre's coefficients), so most new set-ups find theirs here. Tyres
     are matched by their content (:func:`tyre_fingerprint`); a tyre without one is built
-    every time. The last :data:`CACHE_SIZE` tables are kept, read-only.
+    every time. The last :data:`CACHE_SIZE` tables are kept in memory, read-only, and
+    every table on disk (:data:`CACHE_ENV`), so that a new process (a study's case, a
+    ``fsae-mbs lap`` command) finds it too. The disk key also holds a hash of the tyre
+    model's and this module's source, so changed code never reads old tables.
     """
     fingerprint = tyre_fingerprint(tyre)
     if fingerprint is None:
@@ -272,17 +283,69 @@ def cached_tyre_limits(tyre, pressure_pa: float | None, max_load_n: float) -> Ty
     key = (fingerprint, pressure_pa, float(max_load_n), grid)
     limits = _CACHE.get(key)
     if limits is None:
-        limits = TyreLimits.build(tyre, pressure_pa, max_load_n)
-        for value in vars(limits).values():
-            if isinstance(value, np.ndarray):
-                value.flags.writeable = False
-        for table in limits._friction.values():
-            table.flags.writeable = False
+        path = _disk_path(key)
+        limits = _read(path) if path is not None else None
+        if limits is None:
+            limits = TyreLimits.build(tyre, pressure_pa, max_load_n)
+            if path is not None:
+                _write(path, limits)
+        _freeze(limits)
         _CACHE[key] = limits
         while len(_CACHE) > CACHE_SIZE:
             _CACHE.popitem(last=False)
     _CACHE.move_to_end(key)
     return limits
+
+
+def _freeze(limits: TyreLimits) -> None:
+    for value in [*vars(limits).values(), *limits._friction.values()]:
+        if isinstance(value, np.ndarray):
+            value.flags.writeable = False
+
+
+def _disk_path(key) -> Path | None:
+    """Where the tables of ``key`` are kept on disk, or None when the disk cache is off."""
+    setting = os.environ.get(CACHE_ENV)
+    if setting == "off":
+        return None
+    if setting:
+        folder = Path(setting).expanduser()
+    else:
+        base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+        folder = base / "fsae_mbs" / "tyre_limits"
+    text = repr((key, _code_hash(), np.__version__))
+    return folder / (hashlib.sha256(text.encode()).hexdigest()[:32] + ".npz")
+
+
+@cache
+def _code_hash() -> str:
+    """SHA-256 of the source of the tyre model and of this module."""
+    digest = hashlib.sha256()
+    tyre_folder = Path(__file__).resolve().parents[1] / "tyre"
+    for path in [*sorted(tyre_folder.glob("*.py")), Path(__file__).resolve()]:
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def _read(path: Path) -> TyreLimits | None:
+    """The tables stored at ``path``; None when absent or unreadable (then rebuilt)."""
+    try:
+        with np.load(path) as data:
+            return TyreLimits(**{f.name: data[f.name] for f in fields(TyreLimits)})
+    except (OSError, KeyError, ValueError):
+        return None
+
+
+def _write(path: Path, limits: TyreLimits) -> None:
+    """Store the tables at ``path`` (through a temporary file; no error if it cannot)."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        with os.fdopen(handle, "wb") as stream:
+            np.savez(stream, **{f.name: getattr(limits, f.name) for f in fields(TyreLimits)})
+        os.replace(temporary, path)
+    except OSError:
+        return
 
 
 def tyre_fingerprint(tyre) -> tuple | None:

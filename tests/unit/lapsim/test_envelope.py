@@ -114,3 +114,25 @@ def test_boundary_is_a_closed_g_g_curve(envelope):
     assert ax.min() == pytest.approx(-float(envelope.ax_limits(15.0, 0.0)[1]))
     assert ax.max() == pytest.approx(float(envelope.ax_limits(15.0, 0.0)[0]))
     assert np.abs(ay).max() == pytest.approx(float(envelope.ay_max(15.0)), rel=1e-3)
+
+
+def test_boundary_search_brackets_the_boundary():
+    """The envelope's search (ITP) on analytic margins: a smooth one (boundary 1), a kinked
+    one (min of two lines, boundary 0.3) and a flat-then-falling one (boundary 2.5) are found
+    to the tolerance from the feasible side; an element infeasible at its low end returns
+    it, one feasible at its high end returns that."""
+    from fsae_mbs.lapsim.envelope import TOLERANCE, _largest_feasible
+
+    boundary = np.array([1.0, 0.3, 2.5, 0.0, 4.0])
+
+    def margin(x, index):
+        smooth = 1.0 - x**2
+        kinked = np.minimum(0.3 - x, 10.0 * (0.3 - x))
+        flat = np.minimum(1.0, 2.5 - x)
+        low_infeasible = -1.0 - x
+        high_feasible = 5.0 - x
+        table = np.array([smooth, kinked, flat, low_infeasible, high_feasible])
+        return table[index, np.arange(index.size)]
+
+    found = _largest_feasible(np.zeros(5), np.full(5, 4.0), margin)
+    assert np.all(found <= boundary) and np.all(found >= boundary - TOLERANCE)
