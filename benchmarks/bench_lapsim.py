@@ -1,17 +1,28 @@
 """Speed of the quasi-static lap simulation (issue 6 targets), printed as figures.
 
-    python benchmarks/bench_lapsim.py
+    python benchmarks/bench_lapsim.py [--against OLD_TREE] [--repeats 7] [--study 40]
 
 Targets: one lap of a 1 km track at 0.5 m resolution within 50 ms once the envelope is
 built; the envelope within 2 s; the whole ``fsae-mbs lap`` command on the AMZ FSG
 centreline within 3 s. Also prints the reference car's lap times on the shipped tracks.
+
+Set-up study targets: a new set-up's lap (``run_lap``: kinematics summary, envelope,
+passes, channels) under 0.15 s; 1000 set-ups on a 1 km track under 90 s on 2 workers.
+``--against OLD_TREE`` (``git archive <commit> | tar -x -C OLD_TREE``) times the new
+set-up laps of the old code too, alternating old and new in fresh processes; medians of
+``--repeats``, wall and CPU time (the machine may be shared). ``--study N`` runs an N-case
+study of a 1 km track on 2 local workers and projects 1000 cases from its wall time.
 """
 
 from __future__ import annotations
 
+import argparse
+import json
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -47,7 +58,127 @@ def timed(function, repeat: int):
     return value, statistics.median(times), min(times)
 
 
+AUTOCROSS = REPO / "tracks" / "fsae_autocross.csv"
+
+
+def new_setup_laps(repeats: int) -> dict:
+    """Median wall and CPU time of ``run_lap`` for a new set-up (camber and anti-roll lever
+    changed each time, pressures kept) on the autocross and on FSG, s."""
+    from fsae_mbs.lapsim.lap import run_lap
+
+    vehicle = load_vehicle(VEHICLE)
+    out = {}
+    for name, path in (("autocross", AUTOCROSS), ("fsg", FSG)):
+        track = load_track(path)
+        run_lap(vehicle, track)  # imports, and the tyre tables of the base pressures
+        walls, cpus = [], []
+        for i in range(repeats):
+            values = {"front.static_camber_deg": -0.5 - 0.1 * i,
+                      "rear.arb_rocker_lever_m": 0.040 + 0.002 * i}  # fmt: skip
+            car = vehicle.with_setup(vehicle.setup.with_values(values))
+            cpu, wall = time.process_time(), time.perf_counter()
+            outcome = run_lap(car, track)
+            walls.append(time.perf_counter() - wall)
+            cpus.append(time.process_time() - cpu)
+        out[name] = {"wall_s": statistics.median(walls), "cpu_s": statistics.median(cpus),
+                     "lap_time_s": outcome.summary["lap_time_s"]}  # fmt: skip
+    return out
+
+
+def side_by_side(old_tree: Path, repeats: int) -> None:
+    """New set-up laps of the old tree and of this one, alternating processes; medians."""
+    runs = {"old": [], "new": []}
+    for _ in range(3):
+        for label, tree in (("old", old_tree), ("new", REPO)):
+            env = {**os.environ, "PYTHONPATH": str(tree), "FSAE_MBS_CACHE": "off"}
+            command = [sys.executable, __file__, "--worker", "--repeats", str(repeats)]
+            out = subprocess.run(command, env=env, cwd=tree, check=True, capture_output=True,
+                                 text=True).stdout  # fmt: skip
+            runs[label].append(json.loads(out.splitlines()[-1]))
+    print(f"a new set-up's lap (run_lap, envelope included), median of 3 x {repeats} "
+          f"(old code: {old_tree}):")  # fmt: skip
+    print(f"  {'track':10s} {'old wall':>9s} {'old CPU':>9s} {'new wall':>9s} {'new CPU':>9s}"
+          f" {'CPU ratio':>9s}  lap time old -> new")  # fmt: skip
+    for track in ("autocross", "fsg"):
+        row = {label: {key: statistics.median(r[track][key] for r in runs[label])
+                       for key in ("wall_s", "cpu_s", "lap_time_s")} for label in runs}  # fmt: skip
+        old, new = row["old"], row["new"]
+        print(f"  {track:10s} {old['wall_s']:8.3f}s {old['cpu_s']:8.3f}s {new['wall_s']:8.3f}s "
+              f"{new['cpu_s']:8.3f}s {old['cpu_s'] / new['cpu_s']:8.1f}x  "
+              f"{old['lap_time_s']:.9f} -> {new['lap_time_s']:.9f} s "
+              f"({(new['lap_time_s'] - old['lap_time_s']) * 1e3:+.6f} ms)")  # fmt: skip
+    print()
+
+
+def study_projection(cases: int, workers: int = 2) -> None:
+    """Wall time of an N-case lap study of a 1 km track on ``workers`` local processes,
+    and the time 1000 cases would take at that rate."""
+    from fsae_mbs.studies.executors import LocalPool
+    from fsae_mbs.studies.runner import run_study
+    from fsae_mbs.studies.study_file import load_study
+
+    with tempfile.TemporaryDirectory() as folder:
+        folder = Path(folder)
+        track = one_km_track()
+        csv = folder / "one_km.csv"
+        s_m = [*track.s_m, track.length_m]  # the last row closes the loop
+        kappa = [*track.curvature_1_per_m, track.curvature_1_per_m[0]]
+        csv.write_text("# closed = true\n# s_m,curvature_1_per_m\n" + "".join(
+            f"{s:.6f},{k:.9f}\n" for s, k in zip(s_m, kappa, strict=True)
+        ))  # fmt: skip
+        levels = ", ".join(f"{-0.5 - 2.0 * i / max(cases - 1, 1):.5f}" for i in range(cases))
+        study = folder / "study.toml"
+        study.write_text(f"""schema_version = 1
+[vehicle]
+folder = "{VEHICLE}"
+[analysis]
+kind = "lap"
+track = "{csv}"
+[[objectives]]
+metric = "lap_time_s"
+[[factors]]
+name = "camber"
+keys = ["front.static_camber_deg", "rear.static_camber_deg"]
+levels = [{levels}]
+""")
+        loaded = load_study(study)
+        cpu, wall = time.process_time(), time.perf_counter()
+        summary = run_study(loaded, folder / "run", LocalPool(workers), progress=False,
+                            keep_records=True)  # fmt: skip
+        wall = time.perf_counter() - wall
+        cpu = time.process_time() - cpu
+    errors = [r.reason for r in summary.records if r.status != "passed"]
+    if errors:
+        raise RuntimeError(f"{len(errors)} cases did not pass: {errors[0]}")
+    analysis = statistics.median(r.analysis_time_s for r in summary.records)
+    per_case = statistics.median(r.wall_time_s for r in summary.records)
+    print(
+        f"study of {cases} new set-ups on a 1 km track, {workers} local workers: "
+        f"{wall:.1f} s wall ({cpu:.1f} s CPU in the runner); per case median "
+        f"{per_case * 1e3:.0f} ms in its worker, {analysis * 1e3:.0f} ms of it the lap"
+    )
+    print(f"  1000 set-ups at this rate: {1000 * wall / cases:.0f} s   (target <= 90 s)\n")
+
+
 def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--against", type=Path, help="tree of the old code to compare with")
+    parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--study", type=int, default=40, metavar="N", help="cases (0: none)")
+    parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.worker:
+        print(json.dumps(new_setup_laps(args.repeats)))
+        return 0
+    if args.against:
+        side_by_side(args.against.resolve(), args.repeats)
+    else:
+        laps = new_setup_laps(args.repeats)
+        for name, row in laps.items():
+            print(f"a new set-up's lap on {name}: median {row['wall_s'] * 1e3:.0f} ms wall, "
+                  f"{row['cpu_s'] * 1e3:.0f} ms CPU   (target <= 150 ms)")  # fmt: skip
+    if args.study:
+        study_projection(args.study)
     vehicle = load_vehicle(VEHICLE)
     tyre = Pac2002Tyre.from_tir(vehicle.tyre_file)
     car, car_time, _ = timed(lambda: QuasiStaticCar.from_vehicle(vehicle, 0.75, tyre=tyre), 3)

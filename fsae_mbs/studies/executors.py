@@ -29,7 +29,14 @@ from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.io.vehicle_toml", "fsae_mbs.tyre")
 PRELOAD_BY_KIND = {
     "event": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
-    "lap": ("fsae_mbs.lapsim.lap", "fsae_mbs.lapsim.envelope", "fsae_mbs.track"),
+    "lap": (
+        "fsae_mbs.lapsim.lap",
+        "fsae_mbs.lapsim.envelope",
+        "fsae_mbs.lapsim.channels",
+        "fsae_mbs.lapsim.plots",
+        "fsae_mbs.kinematics",
+        "fsae_mbs.track",
+    ),
     "ocp": ("fsae_mbs.ocp.problem", "fsae_mbs.track"),
 }
 _POLL_S = 0.5
