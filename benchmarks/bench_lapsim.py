@@ -111,24 +111,53 @@ def side_by_side(old_tree: Path, repeats: int) -> None:
 
 
 def study_projection(cases: int, workers: int = 2) -> None:
-    """Wall time of an N-case lap study of a 1 km track on ``workers`` local processes,
-    and the time 1000 cases would take at that rate."""
-    from fsae_mbs.studies.executors import LocalPool
+    """Wall time of an N-case lap study of a 1 km track on ``workers`` local processes
+    (a fresh process per case, and a Dask LocalCluster of long-lived ones where
+    installed), and the time 1000 cases would take at that rate."""
+    from fsae_mbs.studies.executors import DaskExecutor, LocalPool
     from fsae_mbs.studies.runner import run_study
-    from fsae_mbs.studies.study_file import load_study
 
+    executors = {"local pool (a process per case)": lambda: LocalPool(workers)}
+    try:
+        import distributed  # noqa: F401
+
+        executors["Dask LocalCluster (long-lived workers)"] = lambda: DaskExecutor(workers=workers)
+    except ImportError:
+        pass
     with tempfile.TemporaryDirectory() as folder:
         folder = Path(folder)
-        track = one_km_track()
-        csv = folder / "one_km.csv"
-        s_m = [*track.s_m, track.length_m]  # the last row closes the loop
-        kappa = [*track.curvature_1_per_m, track.curvature_1_per_m[0]]
-        csv.write_text("# closed = true\n# s_m,curvature_1_per_m\n" + "".join(
-            f"{s:.6f},{k:.9f}\n" for s, k in zip(s_m, kappa, strict=True)
-        ))  # fmt: skip
-        levels = ", ".join(f"{-0.5 - 2.0 * i / max(cases - 1, 1):.5f}" for i in range(cases))
-        study = folder / "study.toml"
-        study.write_text(f"""schema_version = 1
+        study = write_one_km_study(folder, cases)
+        print(f"study of {cases} new set-ups (camber) on a 1 km track, {workers} workers:")
+        for label, make in executors.items():
+            wall = time.perf_counter()
+            summary = run_study(study, folder / label.split()[0], make(), progress=False,
+                                keep_records=True)  # fmt: skip
+            wall = time.perf_counter() - wall
+            errors = [r.reason for r in summary.records if r.status != "passed"]
+            if errors:
+                raise RuntimeError(f"{len(errors)} cases did not pass: {errors[0]}")
+            per_case = statistics.median(r.wall_time_s for r in summary.records)
+            analysis = statistics.median(r.analysis_time_s for r in summary.records)
+            print(f"  {label:40s} {wall:6.1f} s wall (start-up included); per case median "
+                  f"{per_case * 1e3:4.0f} ms in its worker ({analysis * 1e3:4.0f} ms the lap); "
+                  f"1000 set-ups: {1000 * wall / cases:4.0f} s   (target <= 90 s)")  # fmt: skip
+    print()
+
+
+def write_one_km_study(folder: Path, cases: int):
+    """A study file of ``cases`` static cambers on the 1 km track (as a curvature table)."""
+    from fsae_mbs.studies.study_file import load_study
+
+    track = one_km_track()
+    s_m = [*track.s_m, track.length_m]  # the last row closes the loop
+    kappa = [*track.curvature_1_per_m, track.curvature_1_per_m[0]]
+    csv = folder / "one_km.csv"
+    csv.write_text("# closed = true\n# s_m,curvature_1_per_m\n" + "".join(
+        f"{s:.6f},{k:.9f}\n" for s, k in zip(s_m, kappa, strict=True)
+    ))  # fmt: skip
+    levels = ", ".join(f"{-0.5 - 2.0 * i / max(cases - 1, 1):.5f}" for i in range(cases))
+    path = folder / "study.toml"
+    path.write_text(f"""schema_version = 1
 [vehicle]
 folder = "{VEHICLE}"
 [analysis]
@@ -141,23 +170,7 @@ name = "camber"
 keys = ["front.static_camber_deg", "rear.static_camber_deg"]
 levels = [{levels}]
 """)
-        loaded = load_study(study)
-        cpu, wall = time.process_time(), time.perf_counter()
-        summary = run_study(loaded, folder / "run", LocalPool(workers), progress=False,
-                            keep_records=True)  # fmt: skip
-        wall = time.perf_counter() - wall
-        cpu = time.process_time() - cpu
-    errors = [r.reason for r in summary.records if r.status != "passed"]
-    if errors:
-        raise RuntimeError(f"{len(errors)} cases did not pass: {errors[0]}")
-    analysis = statistics.median(r.analysis_time_s for r in summary.records)
-    per_case = statistics.median(r.wall_time_s for r in summary.records)
-    print(
-        f"study of {cases} new set-ups on a 1 km track, {workers} local workers: "
-        f"{wall:.1f} s wall ({cpu:.1f} s CPU in the runner); per case median "
-        f"{per_case * 1e3:.0f} ms in its worker, {analysis * 1e3:.0f} ms of it the lap"
-    )
-    print(f"  1000 set-ups at this rate: {1000 * wall / cases:.0f} s   (target <= 90 s)\n")
+    return load_study(path)
 
 
 def main() -> int:

@@ -232,7 +232,8 @@ def _build_tyre_limits(car: QuasiStaticCar, max_load_n: float) -> dict:
 
 class _SpeedTerms:
     """What depends on the speed alone, found once per grid: resistance, drive force,
-    rotating masses, the coasting and the bracketing accelerations."""
+    rotating masses and an upper bound of the accelerations (4 times gravity and
+    downforce over the mass)."""
 
     def __init__(self, car: QuasiStaticCar, v):
         self.v = v
@@ -304,25 +305,24 @@ class _Limits:
         bias = car.differential_bias_ratio
         return np.minimum(left + right, (1.0 + bias) * np.minimum(left, right))
 
-    def accel_margin(self, terms: _SpeedTerms, ax, ay, caps, use_engine=True):
-        """How far the car is inside its limits accelerating at ``ax`` while turning at
-        ``ay``: >= 0 exactly where it can (the smallest slack, forces over the weight).
+    def traction_margin(self, terms: _SpeedTerms, ax, ay, caps):
+        """How far the tyres are inside their limits accelerating the car at ``ax`` while
+        turning at ``ay``: >= 0 exactly where they can (the smallest slack; forces over the
+        weight). Any drive torque is taken as available (the engine's limit is
+        :meth:`grid_limits`'s closed form).
 
-        The rear tyres push the car and spin up the front wheels; the engine also spins up
-        the rear wheels and its own inertia (:meth:`Drive.rotating_masses_kg`).
-        ``caps``: :meth:`capacities` at the state.
+        The rear tyres push the car and spin up the front wheels
+        (:meth:`Drive.rotating_masses_kg`). ``caps``: :meth:`capacities` at the state.
         """
         car = self.car
         tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
         capacity, use = self.drive_capacity(caps[0], caps[1], ay)
         margin = (capacity + FEASIBILITY_MARGIN - tyre_force) / car.weight_n
-        if use_engine:
-            engine = terms.drive_n + FEASIBILITY_MARGIN - tyre_force - terms.driven_kg * ax
-            margin = np.minimum(margin, engine / car.weight_n)
         return np.minimum(margin, 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1]))
 
     def brake_margin(self, terms: _SpeedTerms, decel, ay, caps):
-        """As :meth:`accel_margin`, decelerating at ``decel`` (> 0) while turning at ``ay``."""
+        """As :meth:`traction_margin`, braking at ``decel`` (> 0) while turning at ``ay``
+        (fixed brake balance: every wheel's share within its spare grip; the brake torque)."""
         car = self.car
         force = np.maximum(car.mass_kg * decel - terms.resistance_n, 0.0)
         lateral, _, braking = caps
@@ -349,7 +349,7 @@ class _Limits:
         def margin(ay_abs, index):
             ay, at = sign[index] * ay_abs, terms.take(index)
             caps = self.capacities(at.v, 0.0, ay, braking=False)
-            return self.accel_margin(at, 0.0, ay, caps, use_engine=False)
+            return self.traction_margin(at, 0.0, ay, caps)
 
         everywhere = np.arange(sign.size)
         low, high = np.zeros(sign.size), terms.grip_bound
@@ -394,7 +394,7 @@ class _Limits:
             at = flat_terms.take(index[accel])
             ax, ay_at = x[accel], flat_ay[index[accel]]
             caps = self.capacities(at.v, ax, ay_at, braking=False)
-            out[accel] = self.accel_margin(at, ax, ay_at, caps, use_engine=False)
+            out[accel] = self.traction_margin(at, ax, ay_at, caps)
             brake = ~accel
             at = flat_terms.take(index[brake] - size)
             decel, ay_at = x[brake], flat_ay[index[brake] - size]
