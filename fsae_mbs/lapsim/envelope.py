@@ -18,7 +18,7 @@ Each tyre's limits come from its PAC2002 peaks at its own load and camber
 (:class:`~fsae_mbs.lapsim.tyre_limits.TyreLimits`); a tyre's longitudinal and lateral
 use combine on a friction ellipse between its pure-slip peaks, and the two tyres of an
 axle share its lateral force in proportion to their peaks. Loads depend on ``ax``, so each
-limit is found by bisection on ``ax`` over the feasibility test.
+limit is the boundary of the feasibility test, found by a bracketing search on ``ax``.
 """
 
 from __future__ import annotations
@@ -29,12 +29,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.lapsim.car import QuasiStaticCar
-from fsae_mbs.lapsim.tyre_limits import TyreLimits
+from fsae_mbs.lapsim.tyre_limits import CornerPeaks, cached_tyre_limits
 from fsae_mbs.vehicle import CORNERS
 
 N_SPEEDS = 61  #: speed nodes from 0 to the top of the grid
 N_THETA = 25  #: lateral-use nodes, theta from 0 to pi/2
-BISECTION_STEPS = 40
+TOLERANCE = 1e-10  #: width of the final bracket of every limit, m/s^2
+ITP_K1, ITP_SLACK = 0.1, 1  #: truncation factor (per bracket width) and steps beyond bisection
 FEASIBILITY_MARGIN = 1e-9
 
 
@@ -98,14 +99,12 @@ class GGVEnvelope:
         theta = np.linspace(0.0, 0.5 * np.pi, n_theta)
         limits = _build_tyre_limits(car, car.max_load_n(v_top))
         model = _Limits(car, limits)
-        ay_max, accel, brake, traction = {}, {}, {}, {}
-        v_grid = np.repeat(speeds[:, None], n_theta, axis=1)
-        for side, sign in (("left", 1.0), ("right", -1.0)):
-            ay_max[side] = model.cornering_limit(speeds, sign)
-            ay = sign * np.sin(theta)[None, :] * ay_max[side][:, None]
-            accel[side] = model.acceleration_limit(v_grid, ay)
-            brake[side] = model.braking_limit(v_grid, ay)
-            traction[side] = model.acceleration_limit(v_grid, ay, use_engine=False)
+        ay_max = model.cornering_limits(speeds)
+        ay = {
+            side: sign * np.sin(theta)[None, :] * ay_max[side][:, None]
+            for side, sign in (("left", 1.0), ("right", -1.0))
+        }
+        accel, traction, brake = model.grid_limits(speeds, ay)
         coast = car.resistance_n(speeds) / car.mass_kg
         return cls(
             car,
@@ -218,41 +217,65 @@ def build_envelope(vehicle, road_friction: float | None = None, **kwargs) -> GGV
 
 # -- the limits of one car ------------------------------------------------------------------
 def _build_tyre_limits(car: QuasiStaticCar, max_load_n: float) -> dict:
-    """One :class:`TyreLimits` per corner, shared where tyre and pressure are the same."""
-    cache: dict = {}
+    """One :class:`TyreLimits` per corner, shared where tyre and pressure are the same,
+    and kept across envelopes (:func:`cached_tyre_limits`)."""
+    shared: dict = {}
     limits = {}
     for corner in CORNERS:
         tyre, pressure = car.tyres[corner], car.tyre_pressure_pa[corner[0]]
         key = (id(tyre), pressure)
-        if key not in cache:
-            cache[key] = TyreLimits.build(tyre, pressure, max_load_n)
-        limits[corner] = cache[key]
+        if key not in shared:
+            shared[key] = cached_tyre_limits(tyre, pressure, max_load_n)
+        limits[corner] = shared[key]
     return limits
 
 
+class _SpeedTerms:
+    """What depends on the speed alone, found once per grid: resistance, drive force,
+    rotating masses and an upper bound of the accelerations (4 times gravity and
+    downforce over the mass)."""
+
+    def __init__(self, car: QuasiStaticCar, v):
+        self.v = v
+        self.resistance_n = car.resistance_n(v)
+        self.drive_n = car.drive.force_n(v)
+        self.front_wheels_kg, self.driven_kg = car.drive.rotating_masses_kg(v)
+        self.grip_bound = 4.0 * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
+
+    def take(self, index) -> _SpeedTerms:
+        """The terms at ``index`` of the flattened speeds."""
+        out = object.__new__(_SpeedTerms)
+        for name, value in vars(self).items():
+            setattr(out, name, np.ravel(value)[index])
+        return out
+
+
 class _Limits:
-    """Feasibility of a quasi-steady state ``(v, ax, ay)`` and the limits it implies."""
+    """Feasibility of a quasi-steady state ``(v, ax, ay)`` and the limits it implies.
+
+    Each limit is the largest acceleration (or deceleration) that the feasibility test
+    accepts (where its margin, the smallest slack, is >= 0), found by a bracketing search;
+    all the limits of one stage (cornering; then traction and braking over the whole
+    grid) share one vectorised search, so each step evaluates the car's loads and the
+    tyres' peaks once.
+    """
 
     def __init__(self, car: QuasiStaticCar, limits: dict):
         self.car = car
-        self.limits = [limits[corner] for corner in CORNERS]
+        self.peaks = CornerPeaks([limits[corner] for corner in CORNERS])
 
     # -- per-tyre capacities ------------------------------------------------------------
-    def capacities(self, v, ax, ay):
-        """Lateral, traction and braking peaks of each tyre, shape (4, ...), N."""
+    def capacities(self, v, ax, ay, traction=True, braking=True):
+        """Lateral, traction and braking peaks of each tyre, shape (4, ...), N.
+
+        The traction or braking peaks are None when not asked for.
+        """
         state = self.car.corner_states(v, ax, ay)
-        fz, gamma = state["fz_n"], state["inclination_rad"]
-        positive = np.asarray(ay) >= 0.0
-        lateral = np.array(
-            [lim.lateral_peak_n(fz[i], gamma[i], positive) for i, lim in enumerate(self.limits)]
-        )
-        traction = np.array(
-            [lim.traction_peak_n(fz[i], gamma[i]) for i, lim in enumerate(self.limits)]
-        )
-        braking = np.array(
-            [lim.braking_peak_n(fz[i], gamma[i]) for i, lim in enumerate(self.limits)]
-        )
-        return lateral, traction, braking
+        weights = self.peaks.weights(state["fz_n"], state["inclination_rad"])
+        lateral = self.peaks.lateral_n(weights, np.asarray(ay) >= 0.0)
+        drive = self.peaks.traction_n(weights) if traction else None
+        brake = self.peaks.braking_n(weights) if braking else None
+        return lateral, drive, brake
 
     def lateral_use(self, lateral, ay):
         """Each axle's lateral force over its capacity, shape (2, ...)."""
@@ -265,10 +288,9 @@ class _Limits:
         return np.array([use_front, use_rear])
 
     # -- feasibility ----------------------------------------------------------------------
-    def drive_capacity(self, v, ax, ay):
+    def drive_capacity(self, lateral, traction, ay):
         """Largest total drive force the rear tyres can give (through the differential),
         and each axle's lateral use."""
-        lateral, traction, _ = self.capacities(v, ax, ay)
         use = self.lateral_use(lateral, ay)
         spare = np.sqrt(np.clip(1.0 - use[1] ** 2, 0.0, 1.0))
         left, right = traction[2] * spare, traction[3] * spare
@@ -283,85 +305,164 @@ class _Limits:
         bias = car.differential_bias_ratio
         return np.minimum(left + right, (1.0 + bias) * np.minimum(left, right))
 
-    def accel_feasible(self, v, ax, ay, use_engine=True):
-        """True where the car can accelerate at ``ax`` while turning at ``ay``.
+    def traction_margin(self, terms: _SpeedTerms, ax, ay, caps):
+        """How far the tyres are inside their limits accelerating the car at ``ax`` while
+        turning at ``ay``: >= 0 exactly where they can (the smallest slack; forces over the
+        weight). Any drive torque is taken as available (the engine's limit is
+        :meth:`grid_limits`'s closed form).
 
-        The rear tyres push the car and spin up the front wheels; the engine also spins up
-        the rear wheels and its own inertia (:meth:`Drive.rotating_masses_kg`).
+        The rear tyres push the car and spin up the front wheels
+        (:meth:`Drive.rotating_masses_kg`). ``caps``: :meth:`capacities` at the state.
         """
         car = self.car
-        front_wheels, driven = car.drive.rotating_masses_kg(v)
-        tyre_force = (car.mass_kg + front_wheels) * ax + car.resistance_n(v)
-        capacity, use = self.drive_capacity(v, ax, ay)
-        ok = tyre_force <= capacity + FEASIBILITY_MARGIN
-        if use_engine:
-            ok &= tyre_force + driven * ax <= car.drive.force_n(v) + FEASIBILITY_MARGIN
-        return ok & (use[0] <= 1.0 + FEASIBILITY_MARGIN) & (use[1] <= 1.0 + FEASIBILITY_MARGIN)
+        tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
+        capacity, use = self.drive_capacity(caps[0], caps[1], ay)
+        margin = (capacity + FEASIBILITY_MARGIN - tyre_force) / car.weight_n
+        return np.minimum(margin, 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1]))
 
-    def brake_feasible(self, v, decel, ay):
-        """True where the car can decelerate at ``decel`` (> 0) while turning at ``ay``."""
+    def brake_margin(self, terms: _SpeedTerms, decel, ay, caps):
+        """As :meth:`traction_margin`, braking at ``decel`` (> 0) while turning at ``ay``
+        (fixed brake balance: every wheel's share within its spare grip; the brake torque)."""
         car = self.car
-        ax = -decel
-        force = np.maximum(car.mass_kg * decel - car.resistance_n(v), 0.0)
-        lateral, _, braking = self.capacities(v, ax, ay)
+        force = np.maximum(car.mass_kg * decel - terms.resistance_n, 0.0)
+        lateral, _, braking = caps
         use = self.lateral_use(lateral, ay)
         beta = car.brake_balance_front
-        ok = (use[0] <= 1.0 + FEASIBILITY_MARGIN) & (use[1] <= 1.0 + FEASIBILITY_MARGIN)
-        ok &= force <= car.max_brake_force_n() + FEASIBILITY_MARGIN
+        margin = 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1])
+        slack = car.max_brake_force_n() + FEASIBILITY_MARGIN - force
         for index, share in ((0, beta), (1, beta), (2, 1.0 - beta), (3, 1.0 - beta)):
             axle_use = use[index // 2]
             spare = braking[index] * np.sqrt(np.clip(1.0 - axle_use**2, 0.0, 1.0))
-            ok &= 0.5 * share * force <= spare + FEASIBILITY_MARGIN
-        return ok
+            slack = np.minimum(slack, spare + FEASIBILITY_MARGIN - 0.5 * share * force)
+        return np.minimum(margin, slack / car.weight_n)
 
     # -- limits -------------------------------------------------------------------------
-    def cornering_limit(self, speeds, sign):
-        """Largest |ay| at each speed with ax = 0, tyres carrying the resistance, m/s^2."""
+    def cornering_limits(self, speeds) -> dict:
+        """Largest |ay| at each speed with ax = 0, tyres carrying the resistance, m/s^2.
+
+        Returns ``{"left": ..., "right": ...}`` (magnitudes), both found in one search.
+        """
         car = self.car
-        grip_guess = 4.0 * (car.gravity + car.aero.downforce_n(speeds) / car.mass_kg)
-        low, high = np.zeros_like(speeds), grip_guess
+        sign = np.repeat([1.0, -1.0], speeds.size)
+        terms = _SpeedTerms(car, np.tile(speeds, 2))
+
+        def margin(ay_abs, index):
+            ay, at = sign[index] * ay_abs, terms.take(index)
+            caps = self.capacities(at.v, 0.0, ay, braking=False)
+            return self.traction_margin(at, 0.0, ay, caps)
+
+        everywhere = np.arange(sign.size)
+        low, high = np.zeros(sign.size), terms.grip_bound
+        at_high = margin(high, everywhere)
         for _ in range(8):  # make sure the upper bracket is infeasible
-            bad = self.accel_feasible(speeds, 0.0, sign * high, use_engine=False)
+            bad = at_high >= 0.0
             if not bad.any():
                 break
             high = np.where(bad, 2.0 * high, high)
-        possible = self.accel_feasible(speeds, 0.0, 0.0, use_engine=False)
-        low = _bisect(
-            low, high, lambda ay: self.accel_feasible(speeds, 0.0, sign * ay, use_engine=False)
-        )
-        return np.where(possible, low, 0.0)
+            at_high = np.where(bad, margin(high, everywhere), at_high)
+        limit = _largest_feasible(low, high, margin, margin(low, everywhere), at_high)
+        return {"left": limit[: speeds.size], "right": limit[speeds.size :]}
 
-    def acceleration_limit(self, v, ay, use_engine=True):
-        """Largest ax at ``(v, ay)``; the coasting value where nothing better is feasible.
+    def grid_limits(self, speeds, ay_by_side: dict) -> tuple[dict, dict, dict]:
+        """Forward acceleration (engine and tyres), traction (tyres alone) and braking
+        limits at every ``(speed, ay)`` of the grid, each ``{side: (nv, nt)}``, m/s^2.
 
-        Without ``use_engine`` the limit of the tyres alone (any drive torque available).
+        The largest ax (down to the coasting value where nothing better is feasible) and
+        the largest deceleration (>= the coasting deceleration). The tyres' limits are
+        found by one search (traction and braking rows side by side); the engine's
+        limit is linear in ax, ``(m + m_rot) ax + R <= F_drive``, so the forward limit
+        is the smaller of it and the traction limit, within the bracket ``[coast,
+        (F_drive - R) / m]`` a search over both would scan. The brake-torque limit
+        never binds inside the braking bracket (its top is that limit).
         """
         car = self.car
-        coast = -car.resistance_n(v) / car.mass_kg
-        if use_engine:
-            high = (car.drive.force_n(v) - car.resistance_n(v)) / car.mass_kg
-        else:
-            high = 4.0 * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
-        return _bisect(coast, high, lambda ax: self.accel_feasible(v, ax, ay, use_engine))
+        sides = tuple(ay_by_side)
+        shape = ay_by_side[sides[0]].shape
+        v = np.broadcast_to(speeds[:, None], (len(sides), *shape))
+        ay = np.stack([ay_by_side[side] for side in sides])
+        terms = _SpeedTerms(car, v)
+        mass, resistance = car.mass_kg, terms.resistance_n
+        coast_accel, coast_decel = -resistance / mass, resistance / mass
+        low = np.concatenate([coast_accel, coast_decel])
+        high = np.concatenate([terms.grip_bound, coast_decel + car.max_brake_force_n() / mass])
+        n = len(sides)
+        flat_terms, flat_ay, size = terms.take(slice(None)), ay.ravel(), ay.size
 
-    def braking_limit(self, v, ay):
-        """Largest deceleration at ``(v, ay)`` (>= the coasting deceleration), m/s^2."""
-        car = self.car
-        coast = car.resistance_n(v) / car.mass_kg
-        high = coast + car.max_brake_force_n() / car.mass_kg
-        return _bisect(coast, high, lambda decel: self.brake_feasible(v, decel, ay))
+        def margin(x, index):
+            out = np.empty(x.shape)
+            accel = index < size  # traction elements first, then the braking ones
+            at = flat_terms.take(index[accel])
+            ax, ay_at = x[accel], flat_ay[index[accel]]
+            caps = self.capacities(at.v, ax, ay_at, braking=False)
+            out[accel] = self.traction_margin(at, ax, ay_at, caps)
+            brake = ~accel
+            at = flat_terms.take(index[brake] - size)
+            decel, ay_at = x[brake], flat_ay[index[brake] - size]
+            caps = self.capacities(at.v, -decel, ay_at, traction=False)
+            out[brake] = self.brake_margin(at, decel, ay_at, caps)
+            return out
+
+        found = _largest_feasible(low.ravel(), high.ravel(), margin).reshape(low.shape)
+        traction, brake = found[:n], found[n:]
+        engine = (terms.drive_n + FEASIBILITY_MARGIN - resistance) / (
+            mass + terms.front_wheels_kg + terms.driven_kg
+        )
+        top = (terms.drive_n - resistance) / mass
+        accel = np.maximum(coast_accel, np.minimum(np.minimum(traction, engine), top))
+        return tuple(
+            {side: table[s] for s, side in enumerate(sides)} for table in (accel, traction, brake)
+        )
 
 
-def _bisect(low, high, feasible):
-    """Element-wise largest value in ``[low, high]`` that ``feasible`` accepts.
+def _largest_feasible(low, high, margin, at_low=None, at_high=None):
+    """Element-wise largest ``x`` in ``[low, high]`` with ``margin(x, index) >= 0``, to
+    :data:`TOLERANCE` (the feasible side of the last bracket).
 
-    ``low`` is taken as feasible and ``high`` as not; :data:`BISECTION_STEPS` halvings.
+    ``low``, ``high``: 1-D; ``margin(x, index)`` evaluates the elements ``index`` at ``x``
+    (only those not yet converged are asked). It is continuous, >= 0 at the low end and
+    < 0 at the high end (an element infeasible at ``low`` returns ``low``; one feasible
+    at ``high`` returns ``high``). The ITP method (interpolate, truncate, project;
+    Oliveira and Takahashi, ACM TOMS 47, 2021): false position steered towards the
+    midpoint, so that the bracket always holds the boundary and needs at most
+    :data:`ITP_SLACK` steps more than bisection, while smooth margins converge
+    superlinearly.
     """
-    for _ in range(BISECTION_STEPS):
-        mid = 0.5 * (low + high)
-        ok = feasible(mid)
-        low, high = np.where(ok, mid, low), np.where(ok, high, mid)
-    return low
+    low, high = np.array(low, float), np.array(high, float)
+    everywhere = np.arange(low.size)
+    f_low = margin(low, everywhere) if at_low is None else at_low
+    f_high = margin(high, everywhere) if at_high is None else at_high
+    start_low, start_high = f_low < 0.0, f_high >= 0.0
+    result = np.where(start_high, high, low)
+    active = np.flatnonzero(~(start_low | start_high) & (high - low > TOLERANCE))
+    low, high, f_low, f_high = low[active], high[active], f_low[active], f_high[active]
+    epsilon = 0.5 * TOLERANCE
+    width = high - low
+    n_max = int(np.ceil(np.log2(max(float(width.max(initial=0.0)), TOLERANCE) / TOLERANCE)))
+    n_max += ITP_SLACK
+    k1 = ITP_K1 / np.maximum(width, TOLERANCE)
+    for j in range(n_max):
+        if active.size == 0:
+            break
+        width = high - low
+        middle = 0.5 * (low + high)
+        radius = epsilon * 2.0 ** (n_max - j) - 0.5 * width
+        falsi = (f_high * low - f_low * high) / (f_high - f_low)
+        sign = np.sign(middle - falsi)
+        delta = k1 * width**2
+        truncated = np.where(delta <= np.abs(middle - falsi), falsi + sign * delta, middle)
+        x = np.where(np.abs(truncated - middle) <= radius, truncated, middle - sign * radius)
+        f = margin(x, active)
+        ok = f >= 0.0
+        low, f_low = np.where(ok, x, low), np.where(ok, f, f_low)
+        high, f_high = np.where(ok & (f > 0.0), high, x), np.where(ok, f_high, f)
+        done = high - low <= TOLERANCE
+        result[active[done]] = low[done]
+        keep = ~done
+        active, low, high, f_low, f_high, k1 = (
+            a[keep] for a in (active, low, high, f_low, f_high, k1)
+        )
+    result[active] = low
+    return result
 
 
 def _cornering_speed(speeds, ay_max, kappa_abs):

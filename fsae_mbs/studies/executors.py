@@ -29,7 +29,14 @@ from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.io.vehicle_toml", "fsae_mbs.tyre")
 PRELOAD_BY_KIND = {
     "event": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
-    "lap": ("fsae_mbs.lapsim.lap", "fsae_mbs.lapsim.envelope", "fsae_mbs.track"),
+    "lap": (
+        "fsae_mbs.lapsim.lap",
+        "fsae_mbs.lapsim.envelope",
+        "fsae_mbs.lapsim.channels",
+        "fsae_mbs.lapsim.plots",
+        "fsae_mbs.kinematics",
+        "fsae_mbs.track",
+    ),
     "ocp": ("fsae_mbs.ocp.problem", "fsae_mbs.track"),
 }
 _POLL_S = 0.5
@@ -59,6 +66,26 @@ class _Running:
     task: CaseTask
     started: float
     attempt: int
+
+
+class InProcess:
+    """Every case in this process, one after another, without a time limit.
+
+    For small studies of fast analyses (``fsae-mbs lap --vary``), where a process per
+    case costs more than the case, and where the cases share what the analysis caches
+    (the lap's tyre tables). A case that raises is still an error record.
+    """
+
+    time_limit_s = None
+
+    @property
+    def label(self) -> str:
+        return "in this process"
+
+    def map(self, tasks: Iterable[CaseTask]) -> Iterator[CaseRecord]:
+        """Run the tasks in order; yields each case's record."""
+        for task in tasks:
+            yield evaluate(task)
 
 
 class LocalPool:
