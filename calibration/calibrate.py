@@ -50,6 +50,11 @@ SETUP = "baseline"
 EVENTS = ("tilt", "brake", "acceleration", "ackermann", "skidpad", "step-steer")
 #: A pseudo-key: factor on the torque column of the vehicle's engine torque curve.
 TORQUE_SCALE = "powertrain.engine_torque_scale"
+#: Pseudo-keys ``fit.QUANTITY@FZ``: the value of a target of the tyre's fit
+#: (tyre/fit_targets.toml), the tyre then refitted. ``fit.peak_mu@FZ`` sets the lateral and
+#: the longitudinal peak friction together (the fit keeps them alike).
+FIT_PREFIX = "fit."
+TYRE_TARGETS = "tyre/fit_targets.toml"
 
 
 # -- targets: the source's published baseline ------------------------------------------------
@@ -158,6 +163,45 @@ def scale_torque_curve(path: Path, factor: float) -> None:
     path.write_text("\n".join(out) + "\n", encoding="utf-8")
 
 
+def set_fit_target(text: str, quantity: str, fz_n: float, value: float) -> str:
+    """``text`` of a fit-targets TOML with the value of the target ``quantity`` at ``fz_n``
+    (at the file's own pressure) set to ``value``."""
+    blocks = text.split("[[targets]]")
+    hits = 0
+    for i, block in enumerate(blocks[1:], 1):
+        body = block.split("\n# --")[0]
+        if "pressure_kpa" in body or not re.search(rf'quantity\s*=\s*"{quantity}"', body):
+            continue
+        load = re.search(r"fz_n\s*=\s*([0-9.eE+-]+)", body)
+        if load is None or abs(float(load.group(1)) - fz_n) > 0.5:
+            continue
+        blocks[i] = re.sub(r"(?m)^value\s*=\s*[^#\n]*", f"value = {value!r}", block, count=1)
+        hits += 1
+    if not hits:
+        raise KeyError(f"{TYRE_TARGETS} has no target {quantity} at {fz_n} N")
+    return "[[targets]]".join(blocks)
+
+
+def refit_tyre(folder: Path, targets: Mapping[str, float]) -> None:
+    """Refit the tyre of the vehicle copy in ``folder`` with changed fit targets."""
+    from fsae_mbs.tyre import fit
+
+    path = folder / TYRE_TARGETS
+    text = path.read_text(encoding="utf-8")
+    for key, value in targets.items():
+        quantity, _, load = key.removeprefix(FIT_PREFIX).partition("@")
+        quantities = (
+            ("lateral_peak_mu", "longitudinal_peak_mu") if quantity == "peak_mu" else (quantity,)
+        )
+        for name in quantities:
+            text = set_fit_target(text, name, float(load), float(value))
+    path.write_text(text, encoding="utf-8")
+    written, rows, result = fit.run(path)
+    print(f"  tyre refit: {result.message} ({result.evaluations} evaluations), {written.name}")
+    for name, wanted, achieved in rows:
+        print(f"    {name}: {wanted} -> {achieved}")
+
+
 def vehicle_with(values: Mapping[str, float], folder: Path, source: Path = VEHICLE_DIR):
     """The vehicle of ``source`` with ``values`` (dotted TOML keys) applied, via a copy in
     ``folder``. Returns the loaded Vehicle (baseline set-up)."""
@@ -169,7 +213,12 @@ def vehicle_with(values: Mapping[str, float], folder: Path, source: Path = VEHIC
     shutil.copytree(source, target)
     toml = target / "vehicle.toml"
     text = toml.read_text(encoding="utf-8")
+    fit_targets = {k: v for k, v in values.items() if k.startswith(FIT_PREFIX)}
+    if fit_targets:
+        refit_tyre(target, fit_targets)
     for key, value in values.items():
+        if key.startswith(FIT_PREFIX):
+            continue
         if key == TORQUE_SCALE:
             curve = re.search(r'^\s*torque_curve\s*=\s*"([^"]+)"', text, re.M)
             scale_torque_curve(target / curve.group(1), float(value))
