@@ -1,11 +1,15 @@
 """Driveline and brakes in the full model: launch, locked clutch ratio, wheel lock.
 
 References: gearbox kinematics (crank = primary x gear x final drive x carrier speed,
-vehicle.toml: 1.60 x 2.50 x 3.50 = 14.0 in first); brake balance and the 2400 N m total
-(vehicle.toml) lock all four wheels on the 0.75-friction road (the FSAE brake test).
+vehicle.toml: 1.60 x 2.50 x 3.50 = 14.0 in first). The reference car's brakes (1250 N m,
+calibrated so that at 62 % front only the rears lock, docs/calibration.md) are raised here to
+2400 N m, which locks all four wheels on the 0.75-friction road (the lock window of
+`calibration/calibrate.py brake-window`: the fronts lock above about 1400 N m).
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -45,6 +49,8 @@ def test_standing_start_in_first_gear(reference_vehicle):
 
 
 def test_hard_braking_locks_every_wheel_without_chatter(reference_vehicle):
+    brakes = dataclasses.replace(reference_vehicle.brakes, max_total_torque_nm=2400.0)
+    car = dataclasses.replace(reference_vehicle, brakes=brakes)
     driver = OpenLoopDriver(
         brake=([0.0, 0.2, 0.4], [0.0, 0.0, 1.0]),
         clutch=([0.0, 0.2, 0.3], [0.0, 0.0, 1.0]),
@@ -55,7 +61,7 @@ def test_hard_braking_locks_every_wheel_without_chatter(reference_vehicle):
         end_time_s=4.0, initial_speed_m_per_s=18.0, initial_gear=2, road_friction_scale=0.75,
         output_interval_s=0.002,
     )  # fmt: skip
-    result = Simulation(reference_vehicle, driver, settings).run()
+    result = Simulation(car, driver, settings).run()
     assert result.metadata["stop_reason"] == "stopped"
     t = result["time_s"]
     for code in CODES:

@@ -19,11 +19,11 @@ from fsae_mbs.units import RPM
 def test_engine_torque_map_throttle_efficiency(reference_vehicle):
     pt = reference_vehicle.powertrain
     law = EngineLaw(pt)
-    # engine_torque.csv: 55 N m at 7500 rpm; 54.5 at 8000 -> 54.75 at 7750
-    assert law.full_load_nm(7750 * RPM) == pytest.approx(54.75)
+    # engine_torque.csv: 42.1 N m at 7500 rpm; 41.7 at 8000 -> 41.9 at 7750
+    assert law.full_load_nm(7750 * RPM) == pytest.approx(41.9)
     assert law.full_load_nm(pt.torque_curve_rpm[3] * RPM) == pytest.approx(pt.torque_curve_nm[3])
     # full throttle, mid-range: map times driveline efficiency (0.80)
-    assert law.torque_nm(7500 * RPM, 1.0) == pytest.approx(55.0 * 0.80)
+    assert law.torque_nm(7500 * RPM, 1.0) == pytest.approx(42.1 * 0.80)
     # closed throttle: the drag torque (8 N m), no efficiency on a negative torque
     assert law.torque_nm(7500 * RPM, 0.0) == pytest.approx(-8.0)
     assert law.torque_nm(7500 * RPM, 1.0, cut=True) == pytest.approx(-8.0)  # shift cut

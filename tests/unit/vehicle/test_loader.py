@@ -115,7 +115,7 @@ def _edit(path, old: str, new: str) -> None:
             "row",
             "'five' is not a number",
         ),
-        ("engine_torque.csv", "7500,55.0", "7500,nan", "row", "not a finite number"),
+        ("engine_torque.csv", "7500,42.1", "7500,nan", "row", "not a finite number"),
     ],
 )
 def test_bad_vehicle_file_names_file_key_and_problem(car_copy, file, old, new, key, problem):
