@@ -22,7 +22,8 @@ Usage, from the repository root (``export PYTHONPATH=$PWD``)::
     python calibration/calibrate.py brake-window               # analytic lock window
     python calibration/calibrate.py solve acceleration         # 1-D search of one lever
     python calibration/calibrate.py solve ackermann
-    python calibration/calibrate.py grid powertrain.engine_torque_scale 0.7 0.8 --events acceleration
+    python calibration/calibrate.py grid powertrain.engine_torque_scale 0.7 0.8 \\
+        --events acceleration
     python calibration/calibrate.py grid steering.column_stiffness_nm_per_rad 500 1000 \\
         --events ackermann step-steer   # any TOML key, e.g. after the compliance merge
 
@@ -251,7 +252,9 @@ def run_events(values: Mapping[str, float], events: Iterable[str]) -> dict[str, 
             summary = dict(fsae_mbs.run_event(name, car, **options).summary)
             summary["_wall_s"] = time.perf_counter() - started
             summaries[name] = summary
-            print(f"  {name}: {summary.get('status')} ({summary['_wall_s']:.0f} s wall)", flush=True)
+            print(
+                f"  {name}: {summary.get('status')} ({summary['_wall_s']:.0f} s wall)", flush=True
+            )
     return summaries
 
 
@@ -289,13 +292,19 @@ def extras(summaries: Mapping[str, Mapping]) -> str:
         lines.append(f"tilt: min Fz {s.get('min_fz_n')}, at {s.get('angle_deg_at_min')} deg")
     if "brake" in summaries:
         s = summaries["brake"]
-        lines.append(f"brake: lock times {s.get('lock_time_s')}, start {s.get('brake_start_time_s')} s")
+        lines.append(
+            f"brake: lock times {s.get('lock_time_s')}, start {s.get('brake_start_time_s')} s"
+        )
     if "acceleration" in summaries:
         s = summaries["acceleration"]
-        lines.append(f"acceleration: shifts {s.get('shift_times_s')} s, final {s.get('final_speed_kph')}")
+        lines.append(
+            f"acceleration: shifts {s.get('shift_times_s')} s, final {s.get('final_speed_kph')}"
+        )
     if "skidpad" in summaries:
         s = summaries["skidpad"]
-        lines.append(f"skidpad: steering wheel max {s.get('max_steering_wheel_deg')} deg (source 74.5)")
+        lines.append(
+            f"skidpad: steering wheel max {s.get('max_steering_wheel_deg')} deg (source 74.5)"
+        )
     return "\n".join(lines)
 
 
