@@ -52,7 +52,11 @@ def test_brake_more_front_balance_locks_the_fronts_earlier(vehicle):
         delays[balance] = summary["lock_delay_s"]
         assert summary["initial_speed_kph"] == pytest.approx(65.7, abs=0.5)
     assert delays[0.75]["fl"] is not None and delays[0.75]["fr"] is not None
-    front_lock = lambda d: min(v for k, v in d.items() if k[0] == "f" and v is not None)  # noqa: E731
+    # a front pair that never locks counts as locking at infinity: with the calibrated brakes
+    # (1250 N m, docs/calibration.md) the fronts do not lock at the baseline's 62 % or below
+    front_lock = lambda d: min(  # noqa: E731
+        [v for k, v in d.items() if k[0] == "f" and v is not None], default=math.inf
+    )
     assert front_lock(delays[0.75]) < front_lock(delays[0.55])
 
 
