@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import math
 import re
 import shutil
@@ -423,6 +424,7 @@ def main(argv: list[str] | None = None) -> int:
     commands = parser.add_subparsers(dest="command", required=True)
     check = commands.add_parser("check", help="run events, print targets beside results")
     check.add_argument("--events", nargs="+", default=list(EVENTS), choices=EVENTS)
+    check.add_argument("--json", type=Path, help="also write the event summaries here")
     commands.add_parser("brake-window", help="analytic window of the brake torque capacity")
     solve_cmd = commands.add_parser("solve", help="1-D search of a one-event lever")
     solve_cmd.add_argument("lever", choices=sorted(LEVERS))
@@ -440,6 +442,8 @@ def main(argv: list[str] | None = None) -> int:
         summaries = run_events(base, args.events)
         print(table(summaries))
         print(extras(summaries))
+        if args.json:
+            args.json.write_text(json.dumps(summaries, indent=1, default=str), encoding="utf-8")
     elif args.command == "brake-window":
         for key, value in brake_window(base).items():
             print(f"{key}: {value:.4g}")
