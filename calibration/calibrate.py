@@ -323,7 +323,8 @@ class Lever:
 
 
 LEVERS = {
-    "acceleration": Lever(TORQUE_SCALE, (0.65, 1.0), "acceleration 75 m", 0.005),
+    # the scale is on the shipped curve (42.1 N m peak): 0.9-1.3 is a 38-55 N m peak
+    "acceleration": Lever(TORQUE_SCALE, (0.9, 1.3), "acceleration 75 m", 0.005),
     "ackermann": Lever("steering.rack_travel_per_steering_wheel_mm_per_rad", (11.0, 15.0),
                        "tau_s", 0.02),
 }  # fmt: skip
