@@ -1,7 +1,9 @@
 """Step-size convergence: halving the default step barely changes a reference manoeuvre.
 
 The reference manoeuvre: 15 m/s in second gear, throttle and steering ramped from 0.5 s to
-1.5 s (to 0.4 rad at the steering wheel: about 1.1 g), held to 3 s. Stated tolerance
+1.5 s (to 0.4 rad at the steering wheel: about 1.1 g), held to 3 s. The throttle, 0.26 to
+0.52, gives the drive torque that 0.2 to 0.4 gave with the engine before its calibration
+(torque level x 0.765, docs/calibration.md). Stated tolerance
 (settings.py): halving h = 2 ms changes every end value by less than 0.5 % and no time
 history (after the first 0.2 s) by more than 1 % of its range, accelerations 3 %
 (measured: end values <= 0.3 %, histories <= 0.7 %, lateral acceleration 2 %).
@@ -25,7 +27,7 @@ ACCELERATIONS = ("chassis_ay_m_per_s2",)
 
 def _run(vehicle, step):
     driver = OpenLoopDriver(
-        throttle=([0.0, 0.5, 1.5], [0.2, 0.2, 0.4]),
+        throttle=([0.0, 0.5, 1.5], [0.26, 0.26, 0.52]),
         steering_wheel_rad=([0.0, 0.5, 1.5], [0.0, 0.0, 0.4]),
         gear=2,
     )

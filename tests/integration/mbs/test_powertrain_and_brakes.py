@@ -36,13 +36,17 @@ def test_standing_start_in_first_gear(reference_vehicle):
     # at rest with the clutch down the car does not creep and the engine revs up
     assert np.max(np.abs(result["chassis_vx_m_per_s"][parked])) < 0.01
     assert np.max(np.abs(result["fx_rl_n"][parked])) < 50.0
-    assert result.at(0.75, "engine_speed_rpm") > 4000.0
+    # from 2000 rpm idle: 4000 rpm with the 55 N m engine; the calibrated one (x 0.765) revs
+    # up about 0.765 as fast, so above 3500 rpm
+    assert result.at(0.75, "engine_speed_rpm") > 3500.0
     # clutch locked in first: crank speed = 14.0 x carrier (mean rear wheel) speed
     locked = (t > 1.8) & (t < 2.4)
     carrier = 0.5 * (result["spin_rl_rad_per_s"] + result["spin_rr_rad_per_s"])[locked]
     ratio = result["engine_speed_rpm"][locked] * RPM / carrier
     assert np.mean(ratio) == pytest.approx(reference_vehicle.powertrain.overall_ratio(1), rel=0.01)
-    assert result.at(2.0, "chassis_ax_m_per_s2") > 2.0
+    # drive force in first is proportional to the torque level: 2.0 m/s^2 was the bound with
+    # the 55 N m engine, x 0.765 for the calibrated one
+    assert result.at(2.0, "chassis_ax_m_per_s2") > 1.5
     assert result.final("gear") == 2
     assert result.final("speed_m_per_s") > 10.0
     assert np.max(result["engine_speed_rpm"]) < reference_vehicle.powertrain.limiter_speed_rpm
