@@ -48,7 +48,7 @@ def test_standing_start_in_first_gear(reference_vehicle):
     # the 55 N m engine, x 0.765 for the calibrated one
     assert result.at(2.0, "chassis_ax_m_per_s2") > 1.5
     assert result.final("gear") == 2
-    assert result.final("speed_m_per_s") > 10.0
+    assert result.final("speed_m_per_s") > 7.5  # 10 m/s with the 55 N m engine, x 0.765
     assert np.max(result["engine_speed_rpm"]) < reference_vehicle.powertrain.limiter_speed_rpm
 
 
