@@ -1,11 +1,15 @@
 """Driveline and brakes in the full model: launch, locked clutch ratio, wheel lock.
 
 References: gearbox kinematics (crank = primary x gear x final drive x carrier speed,
-vehicle.toml: 1.60 x 2.50 x 3.50 = 14.0 in first); brake balance and the 2400 N m total
-(vehicle.toml) lock all four wheels on the 0.75-friction road (the FSAE brake test).
+vehicle.toml: 1.60 x 2.50 x 3.50 = 14.0 in first). The reference car's brakes (1250 N m,
+calibrated so that at 62 % front only the rears lock, docs/calibration.md) are raised here to
+2400 N m, which locks all four wheels on the 0.75-friction road (the lock window of
+`calibration/calibrate.py brake-window`: the fronts lock above about 1400 N m).
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -32,19 +36,25 @@ def test_standing_start_in_first_gear(reference_vehicle):
     # at rest with the clutch down the car does not creep and the engine revs up
     assert np.max(np.abs(result["chassis_vx_m_per_s"][parked])) < 0.01
     assert np.max(np.abs(result["fx_rl_n"][parked])) < 50.0
-    assert result.at(0.75, "engine_speed_rpm") > 4000.0
+    # from 2000 rpm idle: 4000 rpm with the 55 N m engine; the calibrated one (x 0.765) revs
+    # up about 0.765 as fast, so above 3500 rpm
+    assert result.at(0.75, "engine_speed_rpm") > 3500.0
     # clutch locked in first: crank speed = 14.0 x carrier (mean rear wheel) speed
     locked = (t > 1.8) & (t < 2.4)
     carrier = 0.5 * (result["spin_rl_rad_per_s"] + result["spin_rr_rad_per_s"])[locked]
     ratio = result["engine_speed_rpm"][locked] * RPM / carrier
     assert np.mean(ratio) == pytest.approx(reference_vehicle.powertrain.overall_ratio(1), rel=0.01)
-    assert result.at(2.0, "chassis_ax_m_per_s2") > 2.0
+    # drive force in first is proportional to the torque level: 2.0 m/s^2 was the bound with
+    # the 55 N m engine, x 0.765 for the calibrated one
+    assert result.at(2.0, "chassis_ax_m_per_s2") > 1.5
     assert result.final("gear") == 2
-    assert result.final("speed_m_per_s") > 10.0
+    assert result.final("speed_m_per_s") > 7.5  # 10 m/s with the 55 N m engine, x 0.765
     assert np.max(result["engine_speed_rpm"]) < reference_vehicle.powertrain.limiter_speed_rpm
 
 
 def test_hard_braking_locks_every_wheel_without_chatter(reference_vehicle):
+    brakes = dataclasses.replace(reference_vehicle.brakes, max_total_torque_nm=2400.0)
+    car = dataclasses.replace(reference_vehicle, brakes=brakes)
     driver = OpenLoopDriver(
         brake=([0.0, 0.2, 0.4], [0.0, 0.0, 1.0]),
         clutch=([0.0, 0.2, 0.3], [0.0, 0.0, 1.0]),
@@ -55,7 +65,7 @@ def test_hard_braking_locks_every_wheel_without_chatter(reference_vehicle):
         end_time_s=4.0, initial_speed_m_per_s=18.0, initial_gear=2, road_friction_scale=0.75,
         output_interval_s=0.002,
     )  # fmt: skip
-    result = Simulation(reference_vehicle, driver, settings).run()
+    result = Simulation(car, driver, settings).run()
     assert result.metadata["stop_reason"] == "stopped"
     t = result["time_s"]
     for code in CODES:
