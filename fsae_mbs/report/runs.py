@@ -22,17 +22,16 @@ import numpy as np
 from fsae_mbs.report import understeer
 from fsae_mbs.units import KPH
 
-#: The report's runs, by key: (event name, whether the car is the camber-free copy).
+#: The report's runs, by key: (event name, which copy of the car: see :func:`car_variants`).
 RUNS = {
-    "ackermann": ("ackermann", False),
-    "step-steer": ("step-steer", False),
-    "constant-radius": ("constant-radius", False),
-    "constant-radius-no-camber": ("constant-radius", True),
+    "ackermann": ("ackermann", "car"),
+    "step-steer": ("step-steer", "car"),
+    "constant-radius": ("constant-radius", "car"),
+    "constant-radius-no-camber": ("constant-radius", "no_camber"),
+    "constant-radius-rigid-steering": ("constant-radius", "rigid_steering"),
 }
 #: The camber scalings of PAC2002 (MF 6.1 files name the first two LKYC, LKZC).
 CAMBER_SCALINGS = ("LGAX", "LGAY", "LGAZ")
-#: The steering in the model is rigid (no steering or joint compliance): its part is 0.
-COMPLIANCE_STEER_RAD_PER_G = 0.0
 
 
 @dataclass
@@ -44,6 +43,16 @@ class SetupRuns:
     outcomes: dict = field(default_factory=dict)
     numbers: dict = field(default_factory=dict)
     wall_time_s: float = 0.0
+
+
+def car_variants(vehicle) -> dict:
+    """The car, the car on a camber-blind tyre, the car with a rigid steering."""
+    steering = dataclasses.replace(vehicle.steering, torsional_stiffness_nm_per_rad=None)
+    return {
+        "car": vehicle,
+        "no_camber": without_camber(vehicle),
+        "rigid_steering": dataclasses.replace(vehicle, steering=steering),
+    }
 
 
 def without_camber(vehicle):
@@ -70,14 +79,14 @@ def run_setup(
     progress = progress or (lambda message: None)
     result = SetupRuns(label or vehicle.setup.name, vehicle)
     started = time.perf_counter()
-    cars = {False: vehicle, True: without_camber(vehicle)}
+    cars = car_variants(vehicle)
     tau_s = None
-    for key, (event, camber_free) in RUNS.items():
+    for key, (event, variant) in RUNS.items():
         progress(f"{result.label}: {key} ...")
         options = dict(quick=quick, backend=backend, progress=progress)
         if event != "ackermann":
             options["tau_s"] = tau_s
-        outcome = run_event(event, cars[camber_free], **options)
+        outcome = run_event(event, cars[variant], **options)
         result.outcomes[key] = outcome
         if key == "ackermann":
             tau_s = outcome.summary.get("tau_s")
@@ -114,7 +123,9 @@ def setup_numbers(vehicle, outcomes: dict) -> dict:
         "reasons": {key: outcome.reason for key, outcome in outcomes.items()},
     }
     methods = {}
-    for key in ("step-steer", "constant-radius", "constant-radius-no-camber"):
+    for key in RUNS:
+        if key == "ackermann":
+            continue
         points = outcomes[key].summary.get("points") or []
         rack_only = rack_only_steer_deg(vehicle, points) if key != "step-steer" else None
         gradients = understeer.point_gradients(points, wheelbase, tau_s, rack_only)
@@ -134,6 +145,7 @@ def setup_numbers(vehicle, outcomes: dict) -> dict:
     numbers["constant_radius"] = methods["constant-radius"]
     numbers["constant_radius"]["radius_m"] = outcomes["constant-radius"].summary.get("radius_m")
     numbers["constant_radius_no_camber"] = methods["constant-radius-no-camber"]
+    numbers["constant_radius_rigid_steering"] = methods["constant-radius-rigid-steering"]
     step, circle = numbers["step_steer"], numbers["constant_radius"]
     if step["k_us_rad_per_g"] is not None and circle["k_us_rad_per_g"] is not None:
         numbers["agreement"] = understeer.agreement(circle, step)
@@ -157,15 +169,18 @@ def budget(numbers: dict) -> dict | None:
     """The understeer budget of the constant-radius K_us (see
     :func:`understeer.understeer_budget`); None when a part is missing."""
     circle, free = numbers["constant_radius"], numbers["constant_radius_no_camber"]
+    rigid = numbers["constant_radius_rigid_steering"]
     needed = (
         circle["k_us_rad_per_g"],
         free["k_us_rad_per_g"],
         free["slip_difference_gradient_rad_per_g"],
         circle["roll_steer_gradient_rad_per_g"],
+        rigid["k_us_rad_per_g"],
     )
     if any(value is None for value in needed):
         return None
-    return understeer.understeer_budget(*needed, compliance_rad_per_g=COMPLIANCE_STEER_RAD_PER_G)
+    *parts, rigid_k_us = needed
+    return understeer.understeer_budget(*parts, compliance_rad_per_g=parts[0] - rigid_k_us)
 
 
 def measured_yaw_rate_gain(points, tau_s: float):

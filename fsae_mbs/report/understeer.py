@@ -344,7 +344,7 @@ def understeer_budget(
 
     - camber: the total minus the total of the rerun without the tyre's camber sensitivity;
     - roll steer: d(delta_rear - delta_front,roll) / d(a_y / g) from the steer channels;
-    - compliance steer: given (0 for a rigid steering and rigid joints);
+    - compliance steer: given (the total minus the total of a rerun with a rigid steering);
     - tyres and load transfer: the slip-angle difference d(alpha_f - alpha_r) / d(a_y/g)
       of the rerun without camber sensitivity (what the tyres on their loads need).
 

@@ -19,7 +19,7 @@ BUDGET_METHODS = {
     "tyres_and_load_transfer": "channels of the camber-free rerun: d(alpha_f - alpha_r)/d(a_y/g)",
     "camber": "rerun: K_us minus K_us on a tyre without camber sensitivity",
     "roll_steer": "channels: d(delta_rear - delta_front,roll)/d(a_y/g)",
-    "compliance_steer": "none in the model (rigid steering and joints): 0",
+    "compliance_steer": "rerun: K_us minus K_us with a rigid steering (joints are rigid)",
 }
 
 
@@ -278,9 +278,9 @@ def build(runs, quick: bool = False) -> doc.Document:
         "K_us is the steer slope less l g/v^2, so an error of the steering ratio tau_s moves "
         "it by the steer slope per unit error (see 'K_us change per 1 % of tau_s'); on the "
         "constant radius the steering-wheel angle barely changes and tau_s hardly matters.",
-        "Understeer budget: camber by rerun (tyre without camber sensitivity), roll steer and "
-        "tyres/load transfer from the model's channels, compliance steer 0 (the model's "
-        "steering and joints are rigid); the residual is stated.",
+        "Understeer budget: camber by rerun (tyre without camber sensitivity), compliance "
+        "steer by rerun (rigid steering), roll steer and tyres/load transfer from the model's "
+        "channels; the residual is stated.",
     ]
     if quick:
         notes.insert(0, "QUICK variants of the events (for checks): shorter runs, coarser numbers.")
