@@ -138,9 +138,9 @@ def setup_numbers(vehicle, outcomes: dict) -> dict:
         gradients["k_us_per_percent_tau_s_rad_per_g"] = None if slope is None else 0.01 * slope
     numbers["step_steer"] = methods["step-steer"]
     numbers["step_steer"]["speed_kph"] = _step_speed_kph(outcomes["step-steer"])
-    # the event's own K_us, from the front road-wheel angle channels instead of tau_s x SWA
+    # the event's K_us from the front road-wheel angle channels instead of tau_s x SWA
     numbers["step_steer"]["k_us_road_wheel_rad_per_g"] = outcomes["step-steer"].summary.get(
-        "k_us_rad_per_g"
+        "k_us_road_wheel_rad_per_g"
     )
     numbers["constant_radius"] = methods["constant-radius"]
     numbers["constant_radius"]["radius_m"] = outcomes["constant-radius"].summary.get("radius_m")
