@@ -22,6 +22,7 @@ from fsae_mbs.events import (
     TiltTest,
 )
 from fsae_mbs.events.brake_in_turn import BrakeInTurn
+from fsae_mbs.events.constant_radius import ConstantRadiusTest
 from fsae_mbs.events.j_turn import JTurn
 from fsae_mbs.events.kerb_strike import KerbStrike
 from fsae_mbs.events.lane_change import LaneChange
@@ -122,6 +123,12 @@ def ackermann_path(test) -> list[str]:
     return segments(("straight", 1.0), ("arc", test.radius_m, math.degrees(arc_m / test.radius_m)))
 
 
+def constant_radius_path(test: ConstantRadiusTest) -> list[str]:
+    """The constant-radius test's circle (ConstantRadiusTest.path)."""
+    arc_m = test.end_speed_kph * KPH * test.end_time_s + 10.0
+    return segments(("straight", 2.0), ("arc", test.radius_m, math.degrees(arc_m / test.radius_m)))
+
+
 def main() -> int:
     vehicle = load_vehicle(REFERENCE_CAR)
     skid = Skidpad()
@@ -155,6 +162,11 @@ def main() -> int:
             "generic",
         ),  # fmt: skip
         "step_steer": (StepSteerSeries().event(vehicle), [], "step-steer"),
+        "constant_radius": (
+            ConstantRadiusTest().event(vehicle),
+            constant_radius_path(ConstantRadiusTest()),
+            "constant-radius",
+        ),  # fmt: skip
         "lane_change": (
             lane.event(vehicle),
             ["[path]", f'file = "{lane_csv.name}"'],

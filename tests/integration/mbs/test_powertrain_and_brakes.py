@@ -45,8 +45,11 @@ def test_standing_start_in_first_gear(reference_vehicle):
     ratio = result["engine_speed_rpm"][locked] * RPM / carrier
     assert np.mean(ratio) == pytest.approx(reference_vehicle.powertrain.overall_ratio(1), rel=0.01)
     # drive force in first is proportional to the torque level: 2.0 m/s^2 was the bound with
-    # the 55 N m engine, x 0.765 for the calibrated one
-    assert result.at(2.0, "chassis_ax_m_per_s2") > 1.5
+    # the 55 N m engine, x 0.765 for the calibrated one; the mean over 1.8-2.2 s, as the
+    # driveline rings after the clutch locks (a_x swings -4..+10 m/s^2: a point sample
+    # at 2.0 s read 0.73 m/s^2 on a trough, the window's mean is 3.1)
+    window = (t > 1.8) & (t < 2.2)
+    assert np.mean(result["chassis_ax_m_per_s2"][window]) > 1.5
     assert result.final("gear") == 2
     assert result.final("speed_m_per_s") > 7.5  # 10 m/s with the 55 N m engine, x 0.765
     assert np.max(result["engine_speed_rpm"]) < reference_vehicle.powertrain.limiter_speed_rpm

@@ -35,7 +35,8 @@ def test_report_runs_pass_and_the_budget_adds_up(vehicle):
     )
     gross = sum(abs(value) for value in parts.values())
     assert abs(budget["residual_rad_per_g"]) < 0.25 * gross
-    assert parts["compliance_steer"] == 0.0
+    # the compliant steering (800 N m/rad) gives way under the aligning moments: understeer
+    assert parts["compliance_steer"] > 0.0
     plain, free = runs.outcomes["constant-radius"], runs.outcomes["constant-radius-no-camber"]
     assert plain.vehicle_hash != free.vehicle_hash
     circle = runs.numbers["constant_radius"]

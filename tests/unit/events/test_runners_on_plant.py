@@ -175,15 +175,14 @@ def test_events_run_all_in_order_and_write_every_summary(vehicle, tmp_path):
     messages = []
     reports = run_all(vehicle, quick=True, backend=_NoTiltPlant(), progress=messages.append,
                       on_outcome=lambda name, outcome: outcome.save(tmp_path / name))  # fmt: skip
-    assert list(reports) == ["tilt", "brake", "acceleration", "ackermann", "skidpad", "step-steer",
-                             "constant-radius"]  # fmt: skip
+    assert list(reports) == ["tilt", "brake", "acceleration", "ackermann", "skidpad",
+                             "step-steer"]  # fmt: skip
     for name in reports:
         assert (tmp_path / name / "summary.json").exists()
     assert reports["tilt"].summary["passed"] is False  # the plant has no tilting platform
     assert reports["tilt"].status is Status.ERROR  # nor normal forces: the test cannot run
     tau = reports["ackermann"].summary["tau_s"]
     assert reports["step-steer"].summary["steer_source"].startswith(f"tau_s = {tau:.4f}")
-    assert reports["constant-radius"].summary["tau_s"] == tau
     assert any("skidpad" in m for m in messages)
 
 

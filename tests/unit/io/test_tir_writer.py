@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import reference_data
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.tir_writer import tir_text, write_tyre
@@ -13,7 +14,7 @@ from fsae_mbs.tyre import Pac2002Tyre
 
 REPO = Path(__file__).resolve().parents[3]
 OWN_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
-MF61 = REPO / ".." / "shared" / "reference" / "tyre" / "MFeval_FSAE_Defaults_MF61.tir"
+MF61 = reference_data("tyre", "MFeval_FSAE_Defaults_MF61.tir")
 
 FZ = np.array([300.0, 1000.0, 2500.0])[:, None, None]
 KAPPA = np.linspace(-0.3, 0.3, 7)[None, :, None]
@@ -56,8 +57,6 @@ def test_awkward_floats_and_a_one_sided_tyre_round_trip(tmp_path):
 
 
 def test_mf61_file_round_trip(tmp_path):
-    if not MF61.exists():
-        pytest.skip(f"reference data not found: {MF61}")
     tyre = Pac2002Tyre.from_tir(MF61)
     _assert_same_tyre(tyre, _round_trip(tyre, tmp_path))
 
