@@ -1,8 +1,9 @@
 """The repository is self-contained: it cites its own docs/, and those citations resolve.
 
-No file may point outside the repository (``../shared``, a sibling ``methods.md`` or
-``car.md``): a user who clones it has none of them. Every "docs/<page>.md, <Heading>"
-citation must name a heading of that page (docs/README.md: headings are stable).
+No file may point outside the repository (the project's shared folder beside it, or the
+methods and car pages kept there): a user who clones it has none of them. Every
+"docs/<page>.md, <Heading>" citation must name a heading of that page (docs/README.md:
+headings are stable).
 """
 
 from __future__ import annotations
@@ -13,10 +14,12 @@ import subprocess
 import pytest
 from support import REPO
 
-OUTSIDE = re.compile(r"(?<![\w/])(methods|car)\.md|\.\./shared|shared/reference", re.IGNORECASE)
+#: Pages and folders outside the repository (spelt in parts, so this file is no citation).
+_SHARED = "shared"
+OUTSIDE = re.compile(
+    rf"(?<![\w/])(methods|car)\.md|\.\./{_SHARED}|{_SHARED}/reference", re.IGNORECASE
+)
 CITATION = re.compile(r"docs/(\w+)\.md`?,[\s#\"]*([A-Z][\w\- ]*)")
-#: Rooms being restructured when docs/ was written; their citations move with that work.
-PENDING: tuple[str, ...] = ()
 
 
 def tracked_text_files():
@@ -31,7 +34,7 @@ def test_no_file_points_outside_the_repository():
     found = []
     for path in tracked_text_files():
         name = path.relative_to(REPO).as_posix()
-        if name.startswith(PENDING) or name == "tests/test_docs.py" or not path.is_file():
+        if name == "tests/test_docs.py" or not path.is_file():
             continue
         for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
             if OUTSIDE.search(line):
