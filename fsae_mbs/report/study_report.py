@@ -17,6 +17,7 @@ import numpy as np
 from fsae_mbs.report.figures import pyplot, save
 from fsae_mbs.studies.answers import best_cases
 from fsae_mbs.studies.pareto import pareto_mask
+from fsae_mbs.studies.store import case_columns
 from fsae_mbs.studies.study_file import Study
 
 #: Above this many distinct values a factor is binned for means and heat maps.
@@ -194,15 +195,7 @@ figure { margin: 1em 0; } img { max-width: 100%; }
 def write_html(study: Study, table, folder, plots: list[Path], setups: list[Path]) -> Path:
     """``summary.html`` in ``folder``: counts, best cases, plots (embedded), failures, cases."""
     folder = Path(folder)
-    columns = [
-        "case_id",
-        "status",
-        "feasible",
-        *[f.name for f in study.factors],
-        *[o.name for o in study.objectives],
-        *[c.name for c in study.constraints],
-        "wall_time_s",
-    ]
+    columns = case_columns(study)
     counts = table["status"].value_counts().to_dict() if len(table) else {}
     parts = [
         f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(study.name)}"

@@ -193,18 +193,11 @@ def show_lines(folder, rows: int = 30) -> list[str]:
     import pandas as pd
 
     from fsae_mbs.studies.answers import best_cases
-    from fsae_mbs.studies.store import StudyReader
+    from fsae_mbs.studies.store import StudyReader, case_columns
 
     reader = StudyReader(folder)
     study, table = reader.study, reader.table()
-    columns = [
-        "case_id",
-        "status",
-        "feasible",
-        *[f.name for f in study.factors],
-        *[o.name for o in study.objectives],
-        "wall_time_s",
-    ]
+    columns = case_columns(study, constraints=False)
     counts = table["status"].value_counts().to_dict() if len(table) else {}
     lines = [
         f"study {study.name}: {study.analysis.label} on {study.vehicle_dir.name}, "

@@ -285,6 +285,19 @@ def study_from_json(data: dict, source: Path) -> Study:
     )
 
 
+def case_columns(study: Study, constraints: bool = True) -> list[str]:
+    """The columns a case table shows: id, status, factors, objectives (and constraints)."""
+    return [
+        "case_id",
+        "status",
+        "feasible",
+        *[f.name for f in study.factors],
+        *[o.name for o in study.objectives],
+        *([c.name for c in study.constraints] if constraints else []),
+        "wall_time_s",
+    ]
+
+
 class StudyReader:
     """Reads a study folder: the study and its table of cases.
 
