@@ -5,7 +5,9 @@ filter (target: under 10 s together). Not a test.
 
 Fits each surrogate to ``--cases`` points of a smooth three-objective trade-off in
 ``--factors`` dimensions, evaluates it on ``--samples`` Sobol points and filters the
-Pareto set of two and of three objectives, timing each step.
+Pareto set of two and of three objectives, timing each step. As in ``study optimise``,
+the objectives that share a surrogate kind share one model (the RBF's kernel matrix and
+the quadratic's features are built once for all of them).
 """
 
 import argparse
@@ -45,9 +47,9 @@ def main() -> None:
           f"{'filter3 s':>9} {'front3':>7} {'total3 s':>8}")  # fmt: skip
     for kind in SURROGATE_CLASSES:
         started = time.perf_counter()
-        models = [make_surrogate(kind).fit(train, y[:, j]) for j in range(3)]
+        model = make_surrogate(kind).fit(train, y)  # the three objectives, as the search does
         fitted = time.perf_counter()
-        predicted = np.column_stack([predict(m, points) for m in models])
+        predicted = predict(model, points)
         evaluated = time.perf_counter()
         two = pareto_mask(predicted[:, :2])
         filtered2 = time.perf_counter()

@@ -1,8 +1,9 @@
 """The one adapter between the study engine and the analyses it runs.
 
-A study runs one analysis per case: an FSAE event (full or quick), the quasi-static lap
-on a track, the minimum-lap-time optimal control on a track, or a Python function named
-``"module:function"`` (a user's own analysis). :func:`run_analysis` is the only place
+A study runs one analysis per case: an FSAE event (full or quick), several events one
+after another (``kind = "events"``: their metrics named ``"event.metric"``), the
+quasi-static lap on a track, the minimum-lap-time optimal control on a track, or a Python
+function named ``"module:function"`` (a user's own analysis). :func:`run_analysis` is the only place
 that calls into them, and every call returns an :class:`~fsae_mbs.result.Outcome`.
 """
 
@@ -16,12 +17,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.result import Outcome
+from fsae_mbs.result import Outcome, Status
 
-KINDS = ("event", "lap", "ocp", "function")
+KINDS = ("event", "events", "lap", "ocp", "function")
+_SEVERITY = (Status.PASSED, Status.FAILED, Status.ERROR)
 #: Keys of each kind's [analysis] table besides ``kind``.
 KIND_KEYS = {
     "event": {"event", "quick"},
+    "events": {"events", "quick"},
     "lap": {"track", "step_m"},
     "ocp": {"track", "step_m", "scheme", "max_iterations"},
     "function": {"function", "options"},
@@ -35,11 +38,13 @@ class AnalysisSpec:
     Attributes
     ----------
     kind : str
-        ``"event"``, ``"lap"``, ``"ocp"`` or ``"function"``.
+        ``"event"``, ``"events"``, ``"lap"``, ``"ocp"`` or ``"function"``.
     event : str
         The registered event name (``kind = "event"``): ``"skidpad"``, ``"brake"``, ...
+    events : tuple of str
+        The registered events a case runs in turn (``kind = "events"``).
     quick : bool
-        Run the event's quick variant.
+        Run the events' quick variants.
     track : Path, optional
         The track CSV (lap and OCP).
     step_m : float
@@ -57,6 +62,7 @@ class AnalysisSpec:
 
     kind: str
     event: str = ""
+    events: tuple[str, ...] = ()
     quick: bool = False
     track: Path | None = None
     step_m: float = 0.5
@@ -68,8 +74,9 @@ class AnalysisSpec:
     @property
     def label(self) -> str:
         """A short name: ``"skidpad (quick)"``, ``"lap fsae_autocross"``."""
-        if self.kind == "event":
-            return self.event + (" (quick)" if self.quick else "")
+        if self.kind in ("event", "events"):
+            names = self.event if self.kind == "event" else " + ".join(self.events)
+            return names + (" (quick)" if self.quick else "")
         if self.kind in ("lap", "ocp"):
             return f"{self.kind} {self.track.stem}"
         return self.function
@@ -80,6 +87,7 @@ class AnalysisSpec:
             "kind": self.kind,
             "event": self.event,
             "quick": self.quick,
+            **({"events": list(self.events)} if self.events else {}),
             "step_m": self.step_m,
             "scheme": self.scheme,
             "max_iterations": self.max_iterations,
@@ -96,6 +104,7 @@ class AnalysisSpec:
     def to_dict(self) -> dict:
         """JSON-ready form (the store's ``study.json``)."""
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        data["events"] = list(self.events)
         return {**data, "track": None if self.track is None else str(self.track)}
 
 
@@ -118,13 +127,19 @@ def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec
             file=source,
             key=f"analysis.{unknown[0]}",
         )
+    quick = bool(table.get("quick", False))
     if kind == "event":
-        events = event_names()
-        if table.get("event") not in events:
-            raise InputError(
-                f"unknown event (known: {', '.join(events)})", file=source, key="analysis.event"
-            )
-        return AnalysisSpec("event", event=table["event"], quick=bool(table.get("quick", False)))
+        _check_event(table.get("event"), source, "analysis.event")
+        return AnalysisSpec("event", event=table["event"], quick=quick)
+    if kind == "events":
+        events = table.get("events")
+        if not isinstance(events, list) or not events:
+            raise InputError("give a list of event names", file=source, key="analysis.events")
+        for i, name in enumerate(events):
+            _check_event(name, source, f"analysis.events[{i}]")
+        if len(set(events)) < len(events):
+            raise InputError("an event is named twice", file=source, key="analysis.events")
+        return AnalysisSpec("events", events=tuple(events), quick=quick)
     if kind == "function":
         name = table.get("function", "")
         if not isinstance(name, str) or ":" not in name:
@@ -158,6 +173,14 @@ def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec
     )
 
 
+def _check_event(name, source: Path, key: str) -> None:
+    events = event_names()
+    if name not in events:
+        raise InputError(
+            f"unknown event {name!r} (known: {', '.join(events)})", file=source, key=key
+        )
+
+
 def event_names() -> tuple[str, ...]:
     """The registered events."""
     from fsae_mbs.events.registry import NAMES
@@ -172,6 +195,8 @@ def run_analysis(spec: AnalysisSpec, vehicle) -> Outcome:
     """
     if spec.kind == "event":
         return _event(spec, vehicle)
+    if spec.kind == "events":
+        return _events(spec, vehicle)
     if spec.kind == "lap":
         return _lap(spec, vehicle)
     if spec.kind == "ocp":
@@ -183,6 +208,21 @@ def _event(spec: AnalysisSpec, vehicle) -> Outcome:
     from fsae_mbs.events.registry import run_event
 
     return run_event(spec.event, vehicle, quick=spec.quick)
+
+
+def _events(spec: AnalysisSpec, vehicle) -> Outcome:
+    """The events in turn, as one Outcome: each event's metrics as ``"event.metric"``
+    (``"j-turn.tb_factor_s_deg"``), ``passed`` when all passed; the worst status wins
+    (an error over a fail over a pass) and the reasons of those not passed are joined."""
+    from fsae_mbs.events.registry import run_event
+
+    outcomes = [run_event(name, vehicle, quick=spec.quick) for name in spec.events]
+    named = list(zip(spec.events, outcomes, strict=True))
+    summary = {f"{name}.{key}": value for name, o in named for key, value in o.metrics.items()}
+    summary["passed"] = all(o.passed for o in outcomes)
+    worst = max((o.status for o in outcomes), key=_SEVERITY.index)
+    reason = "; ".join(f"{name}: {o.reason}" for name, o in named if not o.passed)
+    return Outcome.for_vehicle(spec.label, vehicle, worst, reason or "all passed", summary=summary)
 
 
 def _lap(spec: AnalysisSpec, vehicle) -> Outcome:

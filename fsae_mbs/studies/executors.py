@@ -29,6 +29,7 @@ from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.io.vehicle_toml", "fsae_mbs.tyre")
 PRELOAD_BY_KIND = {
     "event": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
+    "events": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
     "lap": (
         "fsae_mbs.lapsim.lap",
         "fsae_mbs.lapsim.envelope",

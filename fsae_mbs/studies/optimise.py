@@ -168,10 +168,9 @@ def fit_and_search(study: Study, table, out: Path) -> tuple[OptimiseOutcome, obj
         "classified_correctly": float(np.mean(predicted_front == true_front)),
         "true_front_size": int(true_front.sum()),
     }
-    models = {n: make_surrogate(chosen[n], spec.seed).fit(x, y[:, j]) for j, n in enumerate(kept)}
     points = large_sample(study, spec.pareto_samples, spec.seed)
     started = time.perf_counter()
-    predicted = np.column_stack([predict(models[n], points) for n in kept])
+    predicted = _predict_chosen(chosen, kept, x, y, points, spec.seed)
     evaluated = time.perf_counter()
     front = pareto_mask(predicted)
     filtered = time.perf_counter()
@@ -211,6 +210,17 @@ def fit_and_search(study: Study, table, out: Path) -> tuple[OptimiseOutcome, obj
         cloud[name] = cloud[name].map(objectives[name].score)
     cloud.to_csv(folder / "surrogate_cloud.csv", index=False)
     return outcome, designs
+
+
+def _predict_chosen(chosen: dict, kept: list, x, y, points, seed: int) -> np.ndarray:
+    """Each kept objective predicted at ``points`` by its chosen surrogate, fitted on all
+    cases; the objectives sharing a kind share one model (one kernel matrix)."""
+    predicted = np.empty((len(points), len(kept)))
+    for kind in dict.fromkeys(chosen[n] for n in kept):
+        columns = [j for j, n in enumerate(kept) if chosen[n] == kind]
+        model = make_surrogate(kind, seed).fit(x, y[:, columns])
+        predicted[:, columns] = predict(model, points)
+    return predicted
 
 
 def _finite_or_inf(value: float) -> float:

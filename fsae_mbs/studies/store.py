@@ -252,6 +252,7 @@ def study_from_json(data: dict, source: Path) -> Study:
 
     analysis = dict(data["analysis"])
     analysis.pop("track", None)
+    analysis["events"] = tuple(analysis.get("events", ()))
     track = data["analysis"].get("track")
     design = dict(data["design"])
     return Study(

@@ -2,7 +2,10 @@
 
 Every surrogate maps points of the unit cube (one column per factor, see
 :meth:`~fsae_mbs.studies.study_file.Factor.to_unit`) to one objective, and is judged by
-k-fold cross-validation: each case predicted by a model that did not see it.
+k-fold cross-validation: each case predicted by a model that did not see it. ``fit``
+takes one objective (``y`` of shape ``(n,)``) or several (``(n, k)``, predictions
+``(m, k)``): the RBF and quadratic models of several objectives share their kernel or
+feature matrix, so evaluating them over many points costs about one objective's time.
 
 - ``"mlp"``: a neural network (scikit-learn ``MLPRegressor``, two tanh layers, early
   stopping on a held-out share of the training cases), inputs and output standardised.
@@ -15,6 +18,9 @@ built.
 """
 
 from __future__ import annotations
+
+import os
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -31,6 +37,11 @@ class MlpSurrogate:
         self.seed, self.hidden = seed, hidden
 
     def fit(self, x, y) -> MlpSurrogate:
+        y = np.asarray(y, dtype=float)
+        if y.ndim == 2:  # one network per objective
+            self.columns = [MlpSurrogate(self.seed, self.hidden).fit(x, c) for c in y.T]
+            return self
+        self.columns = None
         require_extra("sklearn", "optimise")
         from sklearn.compose import TransformedTargetRegressor
         from sklearn.neural_network import MLPRegressor
@@ -54,6 +65,8 @@ class MlpSurrogate:
         return self
 
     def predict(self, x) -> np.ndarray:
+        if self.columns is not None:
+            return np.column_stack([c.predict(x) for c in self.columns])
         return self.model.predict(np.asarray(x))
 
 
@@ -67,7 +80,8 @@ class RbfSurrogate:
         from scipy.interpolate import RBFInterpolator
 
         x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-        self.mean, self.scale = y.mean(), y.std() or 1.0
+        self.mean = y.mean(axis=0)
+        self.scale = np.where(y.std(axis=0) > 0.0, y.std(axis=0), 1.0)  # each objective
         self.model = RBFInterpolator(
             x,
             (y - self.mean) / self.scale,
@@ -115,9 +129,14 @@ def make_surrogate(kind: str, seed: int = 0):
 
 
 def predict(model, x) -> np.ndarray:
-    """``model.predict`` over many points, in chunks of :data:`CHUNK`."""
+    """``model.predict`` over many points, in chunks of :data:`CHUNK` spread over a thread
+    per core (scipy's RBF kernel loop and numpy release the GIL)."""
     x = np.asarray(x, dtype=float)
-    return np.concatenate([model.predict(x[i : i + CHUNK]) for i in range(0, len(x), CHUNK)])
+    chunks = [x[i : i + CHUNK] for i in range(0, len(x), CHUNK)]
+    if len(chunks) == 1:
+        return model.predict(x)
+    with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+        return np.concatenate(list(pool.map(model.predict, chunks)))
 
 
 def cross_validated(kind: str, x, y, folds: int = 5, seed: int = 0) -> np.ndarray:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from support import REPO
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.studies.study_file import load_study
@@ -105,3 +106,20 @@ def test_the_command_counts_the_cases_of_a_good_file(write_study, capsys):
 
     assert main(["study", "check", str(write_study())]) == 0
     assert "18 cases" in capsys.readouterr().out  # 3 cambers x 3 levers x 2 clicks
+
+
+EVENTS_ANALYSIS = ('kind = "lap"\ntrack = "' + str(REPO / "tracks" / "fsae_skidpad.csv")
+                   + '"\nstep_m = 1.0')  # fmt: skip
+
+
+def test_an_events_analysis_names_each_event(write_study):
+    study = load_study(
+        write_study((EVENTS_ANALYSIS, 'kind = "events"\nevents = ["j-turn", "kerb-strike"]'))
+    )
+    assert study.analysis.events == ("j-turn", "kerb-strike")
+    assert study.analysis.label == "j-turn + kerb-strike"
+
+
+def test_an_unknown_event_in_the_list_is_refused_by_its_place(write_study):
+    path = write_study((EVENTS_ANALYSIS, 'kind = "events"\nevents = ["j-turn", "j-trun"]'))
+    _refused(path, "analysis.events[1]", "'j-trun'")
