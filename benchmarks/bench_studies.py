@@ -9,8 +9,11 @@ static solve in this process. Prints a table; not a test.
     python benchmarks/bench_studies.py [--quick] [--cases 8] [--event brake]
 
 The engine's overhead per case is the 1-worker run's wall time, less the analyses' own
-wall time, divided by the cases; the model build and static solve are timed apart
-(they sit inside each event's wall time).
+wall time and less the run's one-off start of the pool's fork server (timed apart),
+divided by the cases; the model build and static solve are timed apart (they sit inside
+each event's wall time). The brake test is the shortest full FSAE event, so its
+percentages are the worst case; they are also given against the mean full event of
+``fsae-mbs events`` (``--suite-event-s``, measured by ``benchmarks/bench_events.py``).
 """
 
 import argparse
@@ -89,6 +92,13 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="quick events (not the target)")
     parser.add_argument("--cases", type=int, default=8)
     parser.add_argument("--event", default="brake")
+    parser.add_argument(
+        "--suite-event-s",
+        type=float,
+        default=None,
+        metavar="S",
+        help="mean wall time of a full FSAE event, s, for a second percentage",
+    )
     args = parser.parse_args()
     folder = Path(tempfile.mkdtemp(prefix="bench_studies_"))
     study = load_study(write_study(folder, args.event, args.cases, args.quick))
@@ -98,7 +108,7 @@ def main() -> None:
     one, analysis_one = timed_run(study, folder / "one", 1)
     two, _ = timed_run(study, folder / "two", 2)
     per_event = analysis_one / args.cases
-    overhead = (one - analysis_one) / args.cases
+    overhead = (one - analysis_one - start) / args.cases
     build = build_and_static_s()
     print(f"{'pool start (once per run)':<34}{start:>9.2f} s")
     print(f"{'1 worker':<34}{one:>9.1f} s")
@@ -114,7 +124,10 @@ def main() -> None:
     )
     total = overhead + build
     print(f"{'per-case overhead, all':<34}{total:>9.3f} s   {100 * total / per_event:.1f} % "
-          "(target < 5 %)")  # fmt: skip
+          f"of this event (target < 5 %)")  # fmt: skip
+    if args.suite_event_s:
+        print(f"{'':<34}{'':>11}   {100 * total / args.suite_event_s:.1f} % of the mean full "
+              f"FSAE event ({args.suite_event_s:.1f} s)")  # fmt: skip
 
 
 if __name__ == "__main__":

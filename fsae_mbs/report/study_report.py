@@ -2,7 +2,9 @@
 
 Main effects (each objective against each factor), an interaction heat map of the first
 two factors, the Pareto front of the first two objectives, and one self-contained HTML
-page (plots embedded) beside the store. Only feasible cases enter the plots' means.
+page (plots embedded) beside the store. Only feasible cases enter the plots' means (all
+completed cases when none is feasible, and the plot says so); the main-effect plots mark
+the infeasible cases.
 """
 
 from __future__ import annotations
@@ -25,9 +27,14 @@ MAX_LEVELS = 12
 BINS = 5
 
 
+def _completed(table):
+    """The cases that ran to an end (passed or failed; not the errors)."""
+    return table[table["status"] != "error"]
+
+
 def _effect_rows(study: Study, table, factor):
-    """Feasible rows that show ``factor``'s effect (one-at-a-time: the others at base)."""
-    rows = table[table["feasible"].astype(bool)]
+    """Completed rows that show ``factor``'s effect (one-at-a-time: the others at base)."""
+    rows = _completed(table)
     if study.design.kind == "one_at_a_time":
         for other in study.factors:
             if other.name != factor.name:
@@ -48,25 +55,37 @@ def _levels(values) -> tuple[np.ndarray, np.ndarray]:
 
 
 def main_effects_plot(study: Study, table, objective, path: Path) -> Path:
-    """One panel per factor: every feasible case and the mean per level of ``objective``."""
+    """One panel per factor: every completed case (the infeasible ones marked) and the
+    mean per level of ``objective`` over the feasible cases, or over all completed ones
+    when none is feasible (the plot says so)."""
     plt = pyplot()
     count = len(study.factors)
     figure, axes = plt.subplots(
         1, count, figsize=(3.6 * count + 0.6, 3.4), squeeze=False, sharey=True
     )
+    any_feasible = table["feasible"].astype(bool).any()
     for axis, factor in zip(axes[0], study.factors, strict=True):
         rows = _effect_rows(study, table, factor)
         x = rows[factor.name].to_numpy()
         y = rows[objective.name].to_numpy(dtype=float)
+        feasible = rows["feasible"].to_numpy(dtype=bool)
         groups, levels = _levels(x)
+        counted = feasible if any_feasible else np.ones_like(feasible)
         means = [
-            np.nanmean(y[groups == level]) if np.any(groups == level) else np.nan
+            np.nanmean(y[counted & (groups == level)])
+            if np.any(counted & (groups == level))
+            else np.nan
             for level in levels
         ]
         positions = levels if levels.dtype.kind in "fi" else np.arange(levels.size)
         scatter_x = x if levels.dtype.kind in "fi" else np.searchsorted(levels, x)
-        axis.plot(scatter_x, y, "o", color="0.7", markersize=4, label="cases")
-        axis.plot(positions, means, "-o", color="tab:blue", label="mean")
+        axis.plot(scatter_x[feasible], y[feasible], "o", color="0.6", markersize=4,
+                  label="feasible cases")  # fmt: skip
+        if not feasible.all():
+            axis.plot(scatter_x[~feasible], y[~feasible], "x", color="tab:red", markersize=5,
+                      label="infeasible (constraints)")  # fmt: skip
+        axis.plot(positions, means, "-o", color="tab:blue",
+                  label="mean" if any_feasible else "mean of all (none feasible)")  # fmt: skip
         if levels.dtype.kind not in "fi":
             axis.set_xticks(positions, levels)
         axis.set_xlabel(factor.name)
@@ -148,7 +167,7 @@ def write_plots(study: Study, table, folder) -> list[Path]:
     """Every plot of the study into ``folder``; returns the files."""
     folder = Path(folder)
     files = []
-    if table.empty or not table["feasible"].astype(bool).any():
+    if _completed(table).empty:
         return files
     for objective in study.objectives:
         stem = objective.name.replace(":", "_")

@@ -147,3 +147,17 @@ def test_the_understeer_report_takes_a_studys_base_and_best_setups(toy_study, tm
     assert base.front.static_camber_rad == 0.0 and best.name == "best min:score"
     assert best.front.static_camber_rad == pytest.approx(-1.0 * 3.141592653589793 / 180)
     assert best.front.tyre_pressure_pa == pytest.approx(90.0e3)
+
+
+def test_a_study_without_feasible_cases_still_plots_its_effects(toy_study, tmp_path):
+    """The brake study of the reference car finds no set-up that locks all four wheels:
+    the user still needs the trends, marked as infeasible, and no best set-up file."""
+    from fsae_mbs.report.study_report import write_report
+
+    path = toy_study()
+    path.write_text(path.read_text().replace('["passed"]', '["score <= 0.0"]'))
+    study = load_study(path)  # toy scores are >= 0.53: nothing is feasible
+    run_study(study, tmp_path / "out", LocalPool(2), progress=False)
+    names = {f.name for f in write_report(tmp_path / "out")}
+    assert "effects_min_score.png" in names
+    assert not any(name.startswith("best_") for name in names)
