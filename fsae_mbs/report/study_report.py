@@ -71,16 +71,12 @@ def main_effects_plot(study: Study, table, objective, path: Path) -> Path:
         feasible = rows["feasible"].to_numpy(dtype=bool)
         groups, levels = _levels(x)
         counted = feasible if any_feasible else np.ones_like(feasible)
-        means = [
-            np.nanmean(y[counted & (groups == level)])
-            if np.any(counted & (groups == level))
-            else np.nan
-            for level in levels
-        ]
+        means = [_finite_mean(y[counted & (groups == level)]) for level in levels]
         positions = levels if levels.dtype.kind in "fi" else np.arange(levels.size)
         scatter_x = x if levels.dtype.kind in "fi" else np.searchsorted(levels, x)
-        axis.plot(scatter_x[feasible], y[feasible], "o", color="0.6", markersize=4,
-                  label="feasible cases")  # fmt: skip
+        if feasible.any():
+            axis.plot(scatter_x[feasible], y[feasible], "o", color="0.6", markersize=4,
+                      label="feasible cases")  # fmt: skip
         if not feasible.all():
             axis.plot(scatter_x[~feasible], y[~feasible], "x", color="tab:red", markersize=5,
                       label="infeasible (constraints)")  # fmt: skip
@@ -133,11 +129,13 @@ def interaction_plot(study: Study, table, objective, path: Path) -> Path | None:
 
 
 def pareto_plot(study: Study, table, path: Path) -> Path | None:
-    """The first two objectives of every feasible case, the Pareto front joined."""
+    """The first two objectives of every completed case (the infeasible ones marked), the
+    feasible cases' Pareto front joined."""
     if len(study.objectives) < 2:
         return None
     first, second = study.objectives[:2]
-    rows = table[table["feasible"].astype(bool)]
+    completed = _completed(table)
+    rows = completed[completed["feasible"].astype(bool)]
     if rows.empty:
         return None
     x = rows[first.name].to_numpy(dtype=float)
@@ -148,8 +146,13 @@ def pareto_plot(study: Study, table, path: Path) -> Path | None:
     order = np.argsort(x[front])
     plt = pyplot()
     figure, axis = plt.subplots(figsize=(6.0, 4.6))
-    axis.plot(x, y, "o", color="0.7", label="feasible cases")
-    axis.plot(x[front][order], y[front][order], "-o", color="tab:red", label="Pareto front")
+    others = completed[~completed["feasible"].astype(bool)]
+    if len(others):
+        axis.plot(others[first.name].to_numpy(dtype=float),
+                  others[second.name].to_numpy(dtype=float), "x", color="tab:red",
+                  label="infeasible (constraints)")  # fmt: skip
+    axis.plot(x, y, "o", color="0.6", label="feasible cases")
+    axis.plot(x[front][order], y[front][order], "-o", color="tab:blue", label="Pareto front")
     axis.set_xlabel(first.name)
     axis.set_ylabel(second.name)
     axis.grid(alpha=0.3)
@@ -157,6 +160,12 @@ def pareto_plot(study: Study, table, path: Path) -> Path | None:
     axis.set_title(f"{study.name}: Pareto front")
     figure.tight_layout()
     return save(figure, path)
+
+
+def _finite_mean(values) -> float:
+    """Mean of the finite values (NaN when there are none: a metric a case lacks)."""
+    values = values[np.isfinite(values)]
+    return float(values.mean()) if values.size else math.nan
 
 
 def _label(value) -> str:
