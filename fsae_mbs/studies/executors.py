@@ -5,10 +5,11 @@ Both take :class:`~fsae_mbs.studies.cases.CaseTask` items and yield
 so the runner stores each at once. Both enforce the per-case time limit and turn a
 worker that dies into a rerun or, after ``retries`` reruns, an error record.
 
-The local pool runs each case in its own process, forked from a server process that has
-imported the package once (``multiprocessing`` "forkserver"): a case that hangs is
-killed at its time limit without taking the pool down, memory never accumulates across
-cases, and starting a case costs a fork, not an interpreter start.
+The local pool runs the cases in processes forked from a server process that has imported
+the package once (``multiprocessing`` "forkserver"), one case a process for the events
+and a few for the fast lap: a case that hangs is killed at its time limit without
+taking the pool down, memory never accumulates over more than a few cases, and
+starting a process costs a fork, not an interpreter start.
 """
 
 from __future__ import annotations
@@ -41,6 +42,9 @@ PRELOAD_BY_KIND = {
     "ocp": ("fsae_mbs.ocp.problem", "fsae_mbs.track"),
 }
 _POLL_S = 0.5
+#: Cases a local worker process runs before it exits, by kind (default one): a lap takes
+#: about as long as a process's start and exit.
+CASES_PER_PROCESS = {"lap": 8}
 
 
 def _context(tasks: list[CaseTask]):
@@ -53,10 +57,12 @@ def _context(tasks: list[CaseTask]):
     return context
 
 
-def _child(connection, task: CaseTask) -> None:
-    """Entry of a case's process: Ctrl-C is the parent's to handle."""
+def _child(connection, tasks: list[CaseTask]) -> None:
+    """Entry of a worker process: its cases in turn, each record sent when done. Ctrl-C
+    is the parent's to handle."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    connection.send(evaluate(task))
+    for task in tasks:
+        connection.send(evaluate(task))
     connection.close()
 
 
@@ -64,9 +70,8 @@ def _child(connection, task: CaseTask) -> None:
 class _Running:
     process: object
     connection: object
-    task: CaseTask
-    started: float
-    attempt: int
+    tasks: deque  # (task, attempt) not yet recorded; the first is the one running
+    started: float  # when the running case started
 
 
 class InProcess:
@@ -90,7 +95,7 @@ class InProcess:
 
 
 class LocalPool:
-    """Up to ``workers`` cases at a time, each in a fresh process on this machine.
+    """Up to ``workers`` cases at a time, each process on this machine running a few.
 
     Parameters
     ----------
@@ -100,12 +105,25 @@ class LocalPool:
         Wall time after which a case is killed and stored as an error, s.
     retries : int
         Reruns of a case whose process died (killed, crashed) before it is stored as an error.
+    cases_per_process : int, optional
+        Cases a worker process runs before it exits (each record is sent as its case
+        ends); default by the analysis's kind (:data:`CASES_PER_PROCESS`): one for the
+        events, several for the lap, whose cases take about as long as a process's start
+        and exit and share its cached tyre tables. A process that dies takes only its
+        running case with it; its remaining cases go back to the queue.
     """
 
-    def __init__(self, workers: int | None = None, time_limit_s=None, retries: int = 1):
+    def __init__(
+        self,
+        workers: int | None = None,
+        time_limit_s=None,
+        retries: int = 1,
+        cases_per_process: int | None = None,
+    ):
         self.workers = max(1, int(workers or os.cpu_count() or 1))
         self.time_limit_s = time_limit_s
         self.retries = retries
+        self.cases_per_process = cases_per_process
 
     @property
     def label(self) -> str:
@@ -115,72 +133,87 @@ class LocalPool:
         """Run the tasks; yields each case's record when it finishes."""
         tasks = list(tasks)
         context = _context(tasks)
+        batch = self.cases_per_process or _batch_size(tasks)
         pending = deque((task, 1) for task in tasks)
         running: list[_Running] = []
         try:
             while pending or running:
                 while pending and len(running) < self.workers:
-                    task, attempt = pending.popleft()
-                    running.append(self._start(context, task, attempt))
+                    take = [pending.popleft() for _ in range(min(batch, len(pending)))]
+                    running.append(self._start(context, take))
                 wait(
                     [r.connection for r in running] + [r.process.sentinel for r in running],
                     timeout=_POLL_S,
                 )
                 for item in list(running):
-                    record = self._check(item, pending)
-                    if record is not _STILL_RUNNING:
+                    records, done = self._check(item, pending)
+                    yield from records
+                    if done:
                         running.remove(item)
-                        if record is not None:
-                            yield record
         finally:
             for item in running:  # interrupted (Ctrl-C) or abandoned: no orphans
                 item.process.kill()
                 item.process.join()
 
-    def _start(self, context, task: CaseTask, attempt: int) -> _Running:
+    def _start(self, context, tasks: list) -> _Running:
         receiver, sender = context.Pipe(duplex=False)
-        process = context.Process(target=_child, args=(sender, task), daemon=True)
+        cases = [task for task, _ in tasks]
+        process = context.Process(target=_child, args=(sender, cases), daemon=True)
         process.start()
         sender.close()
-        return _Running(process, receiver, task, time.perf_counter(), attempt)
+        return _Running(process, receiver, deque(tasks), time.perf_counter())
 
-    def _check(self, item: _Running, pending: deque):
-        """The item's record when done, None when it was requeued, else _STILL_RUNNING."""
-        elapsed = time.perf_counter() - item.started
-        if item.connection.poll():
+    def _check(self, item: _Running, pending: deque) -> tuple[list[CaseRecord], bool]:
+        """The records the item's process sent since the last look, and whether the
+        process is finished (done, died or killed: its unrun cases are requeued)."""
+        records = self._receive(item)
+        if not item.tasks:
+            item.process.join()
+            return records, True
+        if item.process.is_alive():
+            elapsed = time.perf_counter() - item.started
+            if self.time_limit_s is None or elapsed <= self.time_limit_s:
+                return records, False
+            item.process.kill()
+            item.process.join()
+            task, attempt = item.tasks.popleft()
+            reason = f"time limit: killed after {elapsed:.1f} s (limit {self.time_limit_s:g} s)"
+            records.append(CaseRecord.failed(task, reason, elapsed, attempt))
+        else:
+            item.process.join()
+            records += self._receive(item)  # sent just before it ended
+            if not item.tasks:
+                return records, True
+            elapsed = time.perf_counter() - item.started
+            task, attempt = item.tasks.popleft()
+            if attempt <= self.retries:
+                pending.appendleft((task, attempt + 1))
+            else:
+                code = item.process.exitcode
+                reason = f"worker process died (exit code {code}) after {attempt} attempts"
+                records.append(CaseRecord.failed(task, reason, elapsed, attempt))
+        pending.extendleft(reversed(item.tasks))  # not started: back to the queue's head
+        item.tasks.clear()
+        return records, True
+
+    @staticmethod
+    def _receive(item: _Running) -> list[CaseRecord]:
+        records = []
+        while item.tasks and item.connection.poll():
             try:
                 record = item.connection.recv()
             except EOFError:
-                record = None
-            if record is not None:
-                item.process.join()
-                record.attempts = item.attempt
-                return record
-        if not item.process.is_alive():
-            item.process.join()
-            code = item.process.exitcode
-            if item.attempt <= self.retries:
-                pending.appendleft((item.task, item.attempt + 1))
-                return None
-            return CaseRecord.failed(
-                item.task,
-                f"worker process died (exit code {code}) after {item.attempt} attempts",
-                elapsed,
-                item.attempt,
-            )
-        if self.time_limit_s is not None and elapsed > self.time_limit_s:
-            item.process.kill()
-            item.process.join()
-            return CaseRecord.failed(
-                item.task,
-                f"time limit: killed after {elapsed:.1f} s (limit {self.time_limit_s:g} s)",
-                elapsed,
-                item.attempt,
-            )
-        return _STILL_RUNNING
+                break
+            _, attempt = item.tasks.popleft()
+            record.attempts = attempt
+            records.append(record)
+            item.started = time.perf_counter()
+        return records
 
 
-_STILL_RUNNING = object()
+def _batch_size(tasks: list[CaseTask]) -> int:
+    """Cases per worker process for these tasks (the smallest of their kinds')."""
+    return min((CASES_PER_PROCESS.get(t.analysis.kind, 1) for t in tasks), default=1)
 
 
 class DaskExecutor:

@@ -20,14 +20,18 @@ from fsae_mbs.studies.store import StudyReader
 from fsae_mbs.studies.study_file import load_study
 
 
+@pytest.mark.parametrize("per_process", [1, 3])
 def test_failing_and_killed_cases_are_stored_while_the_others_finish(
-    toy_study, toy_score, tmp_path
+    toy_study, toy_score, tmp_path, per_process
 ):
+    """One case a process, and three (the lap's batches): a killed process takes only
+    its running case, which is rerun; its other cases go back to the queue."""
     marker = tmp_path / "killed_once"
     options = f'fail_at = -2.0\nkill_at = -1.0\nkill_once_file = "{marker}"'
     study = load_study(toy_study(options=options))
     out = tmp_path / "out"
-    summary = run_study(study, out, LocalPool(2, time_limit_s=20.0), progress=False)
+    pool = LocalPool(2, time_limit_s=20.0, cases_per_process=per_process)
+    summary = run_study(study, out, pool, progress=False)
     table = StudyReader(out).table()
     assert summary.done == len(table) == 6
     failed = table[table["front.static_camber_deg"] == -2.0]
@@ -43,10 +47,12 @@ def test_failing_and_killed_cases_are_stored_while_the_others_finish(
         assert row["min:score"] == pytest.approx(expected)
 
 
-def test_a_case_over_its_time_limit_is_killed_and_stored(toy_study, tmp_path):
+@pytest.mark.parametrize("per_process", [1, 3])
+def test_a_case_over_its_time_limit_is_killed_and_stored(toy_study, tmp_path, per_process):
     study = load_study(toy_study(options="hang_at = 0.0"))
     started = time.perf_counter()
-    run_study(study, tmp_path / "out", LocalPool(2, time_limit_s=3.0), progress=False)
+    pool = LocalPool(2, time_limit_s=3.0, cases_per_process=per_process)
+    run_study(study, tmp_path / "out", pool, progress=False)
     assert time.perf_counter() - started < 60.0, "the hanging cases were not stopped"
     table = StudyReader(tmp_path / "out").table()
     hung = table[table["front.static_camber_deg"] == 0.0]
