@@ -34,7 +34,9 @@ from fsae_mbs.vehicle import CORNERS
 
 N_SPEEDS = 61  #: speed nodes from 0 to the top of the grid
 N_THETA = 25  #: lateral-use nodes, theta from 0 to pi/2
-TOLERANCE = 1e-10  #: width of the final bracket of every limit, m/s^2
+#: Width of the final bracket of every limit, m/s^2 (1e-8 g: the lap time moves by under
+#: 1e-7 s against 1e-10, and the search takes fewer steps).
+TOLERANCE = 1e-7
 ITP_K1, ITP_SLACK = 0.1, 1  #: truncation factor (per bracket width) and steps beyond bisection
 FEASIBILITY_MARGIN = 1e-9
 
