@@ -112,12 +112,12 @@ def side_by_side(old_tree: Path, repeats: int) -> None:
 
 def study_projection(cases: int, workers: int = 2) -> None:
     """Wall time of an N-case lap study of a 1 km track on ``workers`` local processes
-    (a fresh process per case, and a Dask LocalCluster of long-lived ones where
-    installed), and the time 1000 cases would take at that rate."""
+    (the local pool's forked processes, eight lap cases each, and a Dask LocalCluster of
+    long-lived ones where installed), and the time 1000 cases would take at that rate."""
     from fsae_mbs.studies.executors import DaskExecutor, LocalPool
     from fsae_mbs.studies.runner import run_study
 
-    executors = {"local pool (a process per case)": lambda: LocalPool(workers)}
+    executors = {"local pool (8 cases a process)": lambda: LocalPool(workers)}
     try:
         import distributed  # noqa: F401
 
