@@ -16,7 +16,7 @@ import importlib.util
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fsae_mbs.errors import InputError
+from fsae_mbs.io.schema import Table
 from fsae_mbs.result import Outcome, Status
 
 KINDS = ("event", "events", "lap", "ocp", "function")
@@ -116,69 +116,50 @@ def analysis_from_table(table: dict, folder: Path, source: Path) -> AnalysisSpec
     InputError
         For an unknown kind, an unknown event, an unknown key or a missing track.
     """
-    kind = table.get("kind")
-    if kind not in KINDS:
-        raise InputError(f"kind is one of {', '.join(KINDS)}", file=source, key="analysis.kind")
-    unknown = sorted(set(table) - KIND_KEYS[kind] - {"kind"})
-    if unknown:
-        known = ", ".join(sorted(KIND_KEYS[kind] | {"kind"}))
-        raise InputError(
-            f'unknown key for kind = "{kind}" (known: {known})',
-            file=source,
-            key=f"analysis.{unknown[0]}",
-        )
-    quick = bool(table.get("quick", False))
+    analysis = Table(table, source, "analysis.")
+    kind = analysis.string("kind", choices=KINDS)
+    analysis.known("kind", *sorted(KIND_KEYS[kind]))
+    quick = analysis.boolean("quick", default=False)
     if kind == "event":
-        _check_event(table.get("event"), source, "analysis.event")
-        return AnalysisSpec("event", event=table["event"], quick=quick)
+        return AnalysisSpec("event", event=_event_name(analysis, "event"), quick=quick)
     if kind == "events":
-        events = table.get("events")
+        events = analysis.value("events")
         if not isinstance(events, list) or not events:
-            raise InputError("give a list of event names", file=source, key="analysis.events")
-        for i, name in enumerate(events):
-            _check_event(name, source, f"analysis.events[{i}]")
-        if len(set(events)) < len(events):
-            raise InputError("an event is named twice", file=source, key="analysis.events")
-        return AnalysisSpec("events", events=tuple(events), quick=quick)
+            analysis.fail("events", "give a list of event names")
+        names = tuple(_event_name(analysis, f"events[{i}]", name) for i, name in enumerate(events))
+        if len(set(names)) < len(names):
+            analysis.fail("events", "an event is named twice")
+        return AnalysisSpec("events", events=names, quick=quick)
     if kind == "function":
-        name = table.get("function", "")
-        if not isinstance(name, str) or ":" not in name:
-            raise InputError(
-                "give 'module:function' or 'file.py:function'", file=source, key="analysis.function"
-            )
+        name = analysis.string("function")
+        if ":" not in name:
+            analysis.fail("function", "give 'module:function' or 'file.py:function'")
         module, _, function = name.rpartition(":")
         if module.endswith(".py"):
             path = (folder / module).resolve()
             if not path.is_file():
-                raise InputError(f"{path} not found", file=source, key="analysis.function")
+                analysis.fail("function", f"{path} not found")
             name = f"{path}:{function}"
-        return AnalysisSpec("function", function=name, options=dict(table.get("options", {})))
-    track = table.get("track")
-    if not isinstance(track, str):
-        raise InputError("missing track file", file=source, key="analysis.track")
-    path = (folder / track).resolve()
+        options = analysis.table("options", optional=True).data
+        return AnalysisSpec("function", function=name, options=dict(options))
+    path = (folder / analysis.string("track")).resolve()
     if not path.is_file():
-        raise InputError(f"{path} not found", file=source, key="analysis.track")
-    step = table.get("step_m", 0.5 if kind == "lap" else 1.0)
-    if isinstance(step, bool) or not isinstance(step, int | float) or not step > 0:
-        raise InputError(
-            "a positive number of metres is required", file=source, key="analysis.step_m"
-        )
+        analysis.fail("track", f"{path} not found")
     return AnalysisSpec(
         kind,
         track=path,
-        step_m=float(step),
-        scheme=str(table.get("scheme", "trapezoidal")),
-        max_iterations=int(table.get("max_iterations", 1000)),
+        step_m=analysis.positive("step_m", default=0.5 if kind == "lap" else 1.0),
+        scheme=analysis.string("scheme", default="trapezoidal"),
+        max_iterations=analysis.integer("max_iterations", low=1, default=1000),
     )
 
 
-def _check_event(name, source: Path, key: str) -> None:
-    events = event_names()
-    if name not in events:
-        raise InputError(
-            f"unknown event {name!r} (known: {', '.join(events)})", file=source, key=key
-        )
+def _event_name(analysis: Table, key: str, name=None) -> str:
+    """A registered event's name at ``key`` (``name``: its value, for list entries)."""
+    name = analysis.value(key) if name is None else name
+    if name not in event_names():
+        analysis.fail(key, f"unknown event {name!r} (known: {', '.join(event_names())})")
+    return name
 
 
 def event_names() -> tuple[str, ...]:

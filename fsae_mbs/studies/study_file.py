@@ -11,13 +11,13 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.studies.analyses import AnalysisSpec, analysis_from_table
 
 GOALS = ("minimise", "maximise", "target")
@@ -287,7 +287,7 @@ class Study:
 
 # -- reading -----------------------------------------------------------------------------
 
-_TOP_KEYS = {
+_TOP_KEYS = (
     "schema_version",
     "name",
     "description",
@@ -300,7 +300,7 @@ _TOP_KEYS = {
     "run",
     "store",
     "optimise",
-}
+)
 
 
 def load_study(path: str | Path) -> Study:
@@ -313,142 +313,117 @@ def load_study(path: str | Path) -> Study:
         parameter, a level outside its parameter's range, an unknown design or goal.
     """
     path = Path(path)
-    if not path.is_file():
-        raise InputError("study file not found", file=path)
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as error:
-        raise InputError(f"not valid TOML: {error}", file=path) from None
-    return study_from_dict(data, path)
+    return study_from_dict(read_toml(path), path)
 
 
 def study_from_dict(data: dict, source: Path) -> Study:
     """Build and check a :class:`Study` from the parsed file (paths relative to ``source``)."""
-    from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
-
-    _known(data, _TOP_KEYS, source, "")
-    if data.get("schema_version") != 1:
-        raise InputError("schema_version = 1 is required", file=source, key="schema_version")
+    root = Table(data, source)
+    root.known(*_TOP_KEYS)
+    if root.integer("schema_version", default=None) != 1:
+        root.fail("schema_version", "schema_version = 1 is required")
     folder = source.parent
-    vehicle_table = _table(data, "vehicle", source)
-    _known(vehicle_table, {"folder", "setup", "road_friction"}, source, "vehicle.")
-    vehicle_dir = _path(vehicle_table, "folder", folder, source, "vehicle.")
-    setup_file = vehicle_table.get("setup")
-    try:
-        if setup_file is None:
-            vehicle = load_vehicle(vehicle_dir)
-        else:
-            vehicle = load_vehicle(vehicle_dir, setup=load_setup(_resolve(setup_file, folder)))
-    except InputError as error:
-        raise InputError(
-            f"the vehicle cannot be read: {error}", file=source, key="vehicle"
-        ) from None
-    road = vehicle_table.get("road_friction")
-    if road is not None:
-        _finite(road, source, "vehicle.road_friction", low=0.0, high=2.0)
-    base = vehicle.setup
-    factors = tuple(
-        _factor(table, i, base, source) for i, table in enumerate(_list(data, "factors", source))
-    )
+    vehicle_dir, base, road = _vehicle(root.table("vehicle"), folder)
+    factors = tuple(_factor(table, base) for table in root.tables("factors", default=[]))
     names = [f.name for f in factors]
     if len(set(names)) != len(names):
-        raise InputError("two factors share a name", file=source, key="factors")
-    design = _design(data.get("design", {}), folder, source, factors)
+        root.fail("factors", "two factors share a name")
+    design = _design(root.table("design", optional=True), folder, factors)
     if design.kind != "csv" and not factors:
-        raise InputError("a study needs at least one [[factors]] entry", file=source, key="factors")
-    run = data.get("run", {})
-    _known(run, {"time_limit_s", "retries"}, source, "run.")
-    store = data.get("store", {})
-    _known(store, {"channels"}, source, "store.")
-    objectives = tuple(
-        _objective(table, i, source) for i, table in enumerate(_list(data, "objectives", source))
-    )
+        root.fail("factors", "a study needs at least one [[factors]] entry")
+    objectives = tuple(_objective(table) for table in root.tables("objectives", default=[]))
     if not objectives:
-        raise InputError(
-            "a study needs at least one [[objectives]] entry", file=source, key="objectives"
-        )
-    constraints = tuple(
-        _constraint(text, i, source) for i, text in enumerate(data.get("constraints", []))
-    )
-    limit = run.get("time_limit_s")
-    if limit is not None:
-        _finite(limit, source, "run.time_limit_s", low=0.0)
+        root.fail("objectives", "a study needs at least one [[objectives]] entry")
+    texts = root.value("constraints", [])
+    if not isinstance(texts, list):
+        root.fail("constraints", "a list of 'METRIC' or 'METRIC OP NUMBER' strings is required")
+    constraints = tuple(_constraint(text, i, source) for i, text in enumerate(texts))
+    run = root.table("run", optional=True)
+    run.known("time_limit_s", "retries")
+    store = root.table("store", optional=True)
+    store.known("channels")
     return Study(
-        name=str(data.get("name", source.stem)),
-        description=str(data.get("description", "")),
+        name=root.string("name", default=source.stem),
+        description=root.string("description", default=""),
         source=source,
         vehicle_dir=vehicle_dir,
         base_setup=base.to_dict(),
-        road_friction=None if road is None else float(road),
-        analysis=analysis_from_table(_table(data, "analysis", source), folder, source),
+        road_friction=road,
+        analysis=analysis_from_table(root.table("analysis").data, folder, source),
         objectives=objectives,
         constraints=constraints,
         factors=factors,
         design=design,
-        time_limit_s=None if limit is None else float(limit),
-        retries=int(run.get("retries", 1)),
-        save_channels=bool(store.get("channels", False)),
-        optimise=_optimise(data.get("optimise", {}), source),
+        time_limit_s=run.positive("time_limit_s", default=None),
+        retries=run.integer("retries", low=0, default=1),
+        save_channels=store.boolean("channels", default=False),
+        optimise=_optimise(root.table("optimise", optional=True)),
     )
 
 
-def _optimise(table, source: Path) -> OptimiseSpec:
-    if not isinstance(table, dict):
-        raise InputError("[optimise] is a table", file=source, key="optimise")
-    _known(table, {f.name for f in dataclasses.fields(OptimiseSpec)}, source, "optimise.")
-    spec = OptimiseSpec(**{k: tuple(v) if isinstance(v, list) else v for k, v in table.items()})
-    unknown = [name for name in spec.surrogates if name not in SURROGATES]
-    if unknown or not spec.surrogates:
-        raise InputError(
-            f"surrogates are some of {', '.join(SURROGATES)}",
-            file=source,
-            key="optimise.surrogates",
-        )
-    for key, low in (("folds", 2), ("confirm", 0), ("pareto_samples", 2)):
-        value = getattr(spec, key)
-        if isinstance(value, bool) or not isinstance(value, int) or value < low:
-            raise InputError(f"an integer >= {low} is required", file=source, key=f"optimise.{key}")
+def _vehicle(table: Table, folder: Path):
+    """``[vehicle]``: the folder, the base set-up (the file's or the folder's) and the road."""
+    from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
+
+    table.known("folder", "setup", "road_friction")
+    vehicle_dir = _path(table, "folder", folder)
+    setup_file = table.string("setup", default=None)
+    try:
+        setup = None if setup_file is None else load_setup(_resolve(setup_file, folder))
+        vehicle = load_vehicle(vehicle_dir, setup=setup)
+    except InputError as error:
+        table.fail("", f"the vehicle cannot be read: {error}")
+    return vehicle_dir, vehicle.setup, table.number("road_friction", 0.0, 2.0, default=None)
+
+
+def _optimise(table: Table) -> OptimiseSpec:
+    default = OptimiseSpec()
+    table.known(*(f.name for f in dataclasses.fields(OptimiseSpec)))
+    surrogates = tuple(table.value("surrogates", default.surrogates))
+    if not surrogates or any(name not in SURROGATES for name in surrogates):
+        table.fail("surrogates", f"surrogates are some of {', '.join(SURROGATES)}")
+    spec = OptimiseSpec(
+        surrogates=surrogates,
+        folds=table.integer("folds", low=2, default=default.folds),
+        spearman_limit=table.fraction("spearman_limit", default=default.spearman_limit),
+        pareto_samples=table.integer("pareto_samples", low=2, default=default.pareto_samples),
+        confirm=table.integer("confirm", low=0, default=default.confirm),
+        seed=table.integer("seed", default=default.seed),
+    )
     if spec.pareto_samples & (spec.pareto_samples - 1):
-        raise InputError("a power of two is required", file=source, key="optimise.pareto_samples")
-    _finite(spec.spearman_limit, source, "optimise.spearman_limit", low=0.0, high=1.0)
+        table.fail("pareto_samples", "a power of two is required")
     return spec
 
 
-def _factor(table, index: int, base, source: Path) -> Factor:
-    where = f"factors[{index}]."
-    if not isinstance(table, dict):
-        raise InputError("each [[factors]] entry is a table", file=source, key=where[:-1])
-    _known(table, {"name", "key", "keys", "levels", "range"}, source, where)
-    if ("key" in table) == ("keys" in table):
-        raise InputError("give exactly one of 'key' or 'keys'", file=source, key=where + "key")
-    keys = (table["key"],) if "key" in table else tuple(table["keys"])
+def _factor(table: Table, base) -> Factor:
+    table.known("name", "key", "keys", "levels", "range")
+    if table.has("key") == table.has("keys"):
+        table.fail("key", "give exactly one of 'key' or 'keys'")
+    which = "key" if table.has("key") else "keys"
+    keys = (table.string("key"),) if which == "key" else tuple(table.value("keys"))
     known = base.parameter_names()
     known += [f"{axle}.damper_clicks.{f}" for axle in ("front", "rear") for f in CLICK_FIELDS]
     for key in keys:
         if key not in known:
-            raise InputError(
-                f"unknown set-up parameter '{key}' (known: {', '.join(known)})",
-                file=source,
-                key=where + ("key" if "key" in table else "keys"),
-            )
-    if "levels" in table and "range" in table:
-        raise InputError("give 'levels' or 'range', not both", file=source, key=where + "range")
-    if "range" in table:
-        levels = _range(table["range"], source, where + "range")
-    elif "levels" in table:
-        levels = tuple(table["levels"])
+            table.fail(which, f"unknown set-up parameter '{key}' (known: {', '.join(known)})")
+    if table.has("levels") and table.has("range"):
+        table.fail("range", "give 'levels' or 'range', not both")
+    if table.has("range"):
+        levels = table.parsed("range", _range)
+    elif table.has("levels"):
+        levels = tuple(table.value("levels"))
         if not levels:
-            raise InputError("no levels given", file=source, key=where + "levels")
+            table.fail("levels", "no levels given")
     else:
         levels = ()
-    factor = Factor(str(table.get("name", keys[0])), keys, levels)
+    factor = Factor(table.string("name", default=keys[0]), keys, levels)
     if factor.integer and not all(
         isinstance(v, int | float) and not isinstance(v, bool) and 0 <= v <= 5 for v in levels
     ):
-        raise InputError("damper adjuster levels are clicks 0-5", file=source, key=where + "levels")
+        table.fail("levels", "damper adjuster levels are clicks 0-5")
     for level in levels:
         values = resolve_clicks(factor.setup_values(level), base.to_dict())
-        check_setup_values(base, values, source, where + "levels")
+        check_setup_values(base, values, table.file, table.dotted("levels"))
     return factor
 
 
@@ -461,36 +436,30 @@ def check_setup_values(base, values: dict, source: Path, key: str) -> None:
         raise InputError(f"{values}: {error.problem} ({error.key})", file=source, key=key) from None
 
 
-def _range(text, source: Path, key: str) -> tuple[float, ...]:
+def _range(text) -> tuple[float, ...]:
+    """``"low:high:n"``: n evenly spaced levels."""
     match = _RANGE.match(str(text))
     try:
         low, high, count = float(match[1]), float(match[2]), int(match[3])
     except (TypeError, ValueError):
-        raise InputError(f"'{text}' is not 'low:high:n'", file=source, key=key) from None
+        raise ValueError(f"'{text}' is not 'low:high:n'") from None
     if count < 2 or not (math.isfinite(low) and math.isfinite(high)) or low >= high:
-        raise InputError(f"'{text}' needs low < high and n >= 2", file=source, key=key)
+        raise ValueError(f"'{text}' needs low < high and n >= 2")
     return tuple(float(v) for v in np.linspace(low, high, count))
 
 
-def _objective(table, index: int, source: Path) -> Objective:
-    where = f"objectives[{index}]."
-    if not isinstance(table, dict):
-        raise InputError("each [[objectives]] entry is a table", file=source, key=where[:-1])
-    _known(table, {"metric", "goal", "target"}, source, where)
-    if not isinstance(table.get("metric"), str):
-        raise InputError("missing metric name", file=source, key=where + "metric")
-    goal = table.get("goal", "minimise")
-    if goal not in GOALS:
-        raise InputError(f"goal is one of {', '.join(GOALS)}", file=source, key=where + "goal")
-    target = table.get("target")
+def _objective(table: Table) -> Objective:
+    table.known("metric", "goal", "target")
+    metric = table.string("metric")
+    goal = table.string("goal", default="minimise", choices=GOALS)
+    target = table.number("target", default=None)
     if (goal == "target") != (target is not None):
-        raise InputError("'target' goes with goal = \"target\"", file=source, key=where + "target")
-    if target is not None:
-        _finite(target, source, where + "target")
-    return Objective(table["metric"], goal, None if target is None else float(target))
+        table.fail("target", "'target' goes with goal = \"target\"")
+    return Objective(metric, goal, target)
 
 
 def _constraint(text, index: int, source: Path) -> Constraint:
+    """Entry ``index`` of the ``constraints`` list (also of a stored ``study.json``)."""
     key = f"constraints[{index}]"
     match = _CONSTRAINT.match(str(text))
     if match is None:
@@ -504,58 +473,26 @@ def _constraint(text, index: int, source: Path) -> Constraint:
     return Constraint(str(text), metric, operator, bound)
 
 
-def _design(table, folder: Path, source: Path, factors) -> Design:
-    _known(table, {"type", "samples", "seed", "file"}, source, "design.")
-    kind = table.get("type", "full_factorial")
-    if kind not in DESIGNS:
-        raise InputError(
-            f"design type is one of {', '.join(DESIGNS)}", file=source, key="design.type"
-        )
-    samples = table.get("samples", 0)
+def _design(table: Table, folder: Path, factors) -> Design:
+    table.known("type", "samples", "seed", "file")
+    kind = table.string("type", default="full_factorial", choices=DESIGNS)
+    samples = 0
     if kind in ("latin_hypercube", "sobol"):
-        if not isinstance(samples, int) or samples < 1:
-            raise InputError("a positive integer is required", file=source, key="design.samples")
+        samples = table.integer("samples", low=1)
         if kind == "sobol" and samples & (samples - 1):
-            raise InputError(
-                "a Sobol design takes a power of two samples (8, 16, 32, ...)",
-                file=source,
-                key="design.samples",
-            )
+            table.fail("samples", "a Sobol design takes a power of two samples (8, 16, 32, ...)")
     if kind != "csv":
         for i, factor in enumerate(factors):
+            where = Table({}, table.file, f"factors[{i}].")
             if not factor.levels:
-                raise InputError("give 'levels' or 'range'", file=source, key=f"factors[{i}]")
+                where.fail("", "give 'levels' or 'range'")
             if kind in ("latin_hypercube", "sobol") and not factor.numeric:
-                raise InputError(
-                    "a sampled design needs numeric levels", file=source, key=f"factors[{i}].levels"
-                )
-    file = _path(table, "file", folder, source, "design.") if kind == "csv" else None
-    return Design(kind, int(samples), int(table.get("seed", 0)), file)
+                where.fail("levels", "a sampled design needs numeric levels")
+    file = _path(table, "file", folder) if kind == "csv" else None
+    return Design(kind, samples, table.integer("seed", default=0), file)
 
 
 # -- small checks --------------------------------------------------------------------------
-
-
-def _known(table: dict, known: set[str], source: Path, prefix: str) -> None:
-    unknown = sorted(set(table) - known)
-    if unknown:
-        raise InputError(
-            f"unknown key (known: {', '.join(sorted(known))})", file=source, key=prefix + unknown[0]
-        )
-
-
-def _table(data: dict, key: str, source: Path) -> dict:
-    table = data.get(key)
-    if not isinstance(table, dict):
-        raise InputError(f"missing table [{key}]", file=source, key=key)
-    return table
-
-
-def _list(data: dict, key: str, source: Path) -> list:
-    value = data.get(key, [])
-    if not isinstance(value, list):
-        raise InputError(f"[[{key}]] is a list of tables", file=source, key=key)
-    return value
 
 
 def _resolve(value, folder: Path) -> Path:
@@ -563,17 +500,9 @@ def _resolve(value, folder: Path) -> Path:
     return (path if path.is_absolute() else folder / path).resolve()
 
 
-def _path(table: dict, key: str, folder: Path, source: Path, prefix: str) -> Path:
-    if not isinstance(table.get(key), str):
-        raise InputError("missing path", file=source, key=prefix + key)
-    path = _resolve(table[key], folder)
+def _path(table: Table, key: str, folder: Path) -> Path:
+    """The path ``key`` of ``table`` (relative to ``folder``); it must exist."""
+    path = _resolve(table.string(key), folder)
     if not path.exists():
-        raise InputError(f"{path} not found", file=source, key=prefix + key)
+        table.fail(key, f"{path} not found")
     return path
-
-
-def _finite(value, source: Path, key: str, low=-math.inf, high=math.inf) -> None:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise InputError(f"{value!r} is not a finite number", file=source, key=key)
-    if not low <= value <= high:
-        raise InputError(f"{value} is outside [{low}, {high}]", file=source, key=key)
