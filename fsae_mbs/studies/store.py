@@ -26,6 +26,7 @@ import math
 import os
 import shutil
 import time
+import uuid
 from pathlib import Path
 
 from fsae_mbs.errors import InputError
@@ -185,7 +186,8 @@ class StudyStore:
         if len(singles) < 2:
             return None
         table = _concat(singles)
-        stamp = time.strftime("%Y%m%dT%H%M%S") + f"-{os.getpid()}"
+        # unique: two runs of one process may compact within the same second
+        stamp = time.strftime("%Y%m%dT%H%M%S") + f"-{os.getpid()}-{uuid.uuid4().hex[:8]}"
         path = self.cases_dir / f"part-{stamp}.parquet"
         temporary = self.cases_dir / f".{path.name}.tmp"
         pq.write_table(table, temporary)
@@ -196,10 +198,13 @@ class StudyStore:
 
 
 def _concat(paths):
+    """The files' rows as one table. Files written before the study's objectives or
+    constraints were edited have other derived columns: a column one file lacks is null
+    there (:meth:`StudyReader.table` recomputes them from ``metrics_json``)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    return pa.concat_tables([pq.read_table(p) for p in paths])
+    return pa.concat_tables([pq.read_table(p) for p in paths], promote_options="default")
 
 
 def _atomic_text(path: Path, text: str) -> None:

@@ -11,6 +11,7 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 from support import REPO
 
@@ -167,3 +168,18 @@ def test_a_study_without_feasible_cases_still_plots_its_effects(toy_study, tmp_p
     names = {f.name for f in write_report(tmp_path / "out")}
     assert "effects_min_score.png" in names
     assert not any(name.startswith("best_") for name in names)
+
+
+def test_a_study_resumed_with_other_objectives_reads_as_one_table(toy_study, tmp_path):
+    """Objectives may change between runs of one store: the files then hold other
+    objective columns, and the table recomputes them all from the stored metrics."""
+    path = toy_study()
+    run_study(load_study(path), tmp_path / "out", LocalPool(2), progress=False)
+    text = path.read_text().replace('metric = "score"', 'metric = "camber_deg"\ngoal = "maximise"')
+    path.write_text(text.replace("levels = [70.0, 90.0]", "levels = [70.0, 90.0, 80.0]"))
+    again = run_study(load_study(path), tmp_path / "out", LocalPool(2), resume=True,
+                      progress=False)  # fmt: skip
+    assert (again.done, again.skipped) == (3, 6)
+    table = StudyReader(tmp_path / "out").table()
+    assert len(table) == 9
+    np.testing.assert_allclose(table["max:camber_deg"], table["front.static_camber_deg"])
