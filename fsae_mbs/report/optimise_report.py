@@ -40,12 +40,25 @@ def spearman_plot(outcome, path: Path) -> Path:
     return save(figure, path)
 
 
+def _panels(plt, count: int, width: float, height: float, columns: int = 3):
+    """A figure of ``count`` panels, at most ``columns`` a row; the axes in reading order
+    (the unused ones of the last row hidden)."""
+    columns = min(count, columns)
+    rows = -(-count // columns)
+    figure, axes = plt.subplots(rows, columns, figsize=(width * columns, height * rows),
+                                squeeze=False)  # fmt: skip
+    axes = list(axes.ravel())
+    for axis in axes[count:]:
+        axis.set_visible(False)
+    return figure, axes[:count]
+
+
 def error_curve_plot(outcome, path: Path) -> Path:
     """Normalised error standard deviation against the number of cases, per objective."""
     plt = pyplot()
     kept = outcome.kept
-    figure, axes = plt.subplots(1, len(kept), figsize=(4.4 * len(kept), 3.8), squeeze=False)
-    for axis, name in zip(axes[0], kept, strict=True):
+    figure, axes = _panels(plt, len(kept), 4.4, 3.8)
+    for axis, name in zip(axes, kept, strict=False):
         for kind in dict.fromkeys(e["surrogate"] for e in outcome.error_curve):
             rows = [
                 e for e in outcome.error_curve if e["surrogate"] == kind and e["objective"] == name
@@ -62,8 +75,8 @@ def error_curve_plot(outcome, path: Path) -> Path:
         axis.set_xlabel("cases in the sample")
         axis.set_title(name, fontsize=10)
         axis.grid(alpha=0.3, which="both")
-    axes[0][0].set_ylabel("CV error std / value std")
-    axes[0][0].legend(fontsize=8)
+    axes[0].set_ylabel("CV error std / value std")
+    axes[0].legend(fontsize=8)
     figure.suptitle("Cross-validated surrogate error against the sample size")
     figure.tight_layout()
     return save(figure, path)
@@ -73,9 +86,9 @@ def prediction_plot(outcome, table, predictions, path: Path) -> Path:
     """Out-of-fold prediction against the full model, per objective and surrogate."""
     plt = pyplot()
     kept = outcome.kept
-    figure, axes = plt.subplots(1, len(kept), figsize=(4.4 * len(kept), 4.2), squeeze=False)
+    figure, axes = _panels(plt, len(kept), 4.4, 4.2)
     rows = table.set_index("case_id").loc[predictions["case_id"]]
-    for axis, name in zip(axes[0], kept, strict=True):
+    for axis, name in zip(axes, kept, strict=False):
         actual = rows[name].to_numpy(float)
         sign = -1.0 if name.startswith("max:") else 1.0
         for column in [c for c in predictions if c.endswith(f":{name}")]:
@@ -87,7 +100,7 @@ def prediction_plot(outcome, table, predictions, path: Path) -> Path:
         axis.set_xlabel(f"{name} (full model)")
         axis.set_ylabel("cross-validated prediction")
         axis.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=8)
+    axes[0].legend(fontsize=8)
     figure.suptitle("Surrogates: k-fold predictions against the full model")
     figure.tight_layout()
     return save(figure, path)
@@ -121,8 +134,8 @@ def pareto_plots(outcome, table, cloud, designs, confirmed, path: Path) -> Path:
     and the confirmed designs (full model)."""
     plt = pyplot()
     pairs = list(itertools.combinations(outcome.kept, 2)) or [(outcome.kept[0],) * 2]
-    figure, axes = plt.subplots(1, len(pairs), figsize=(5.2 * len(pairs), 4.6), squeeze=False)
-    for axis, (a, b) in zip(axes[0], pairs, strict=True):
+    figure, axes = _panels(plt, len(pairs), 5.2, 4.6)
+    for axis, (a, b) in zip(axes, pairs, strict=False):
         axis.plot(cloud[a], cloud[b], ".", ms=1, color="0.8", label="surrogate (sample)")
         axis.plot(table[a], table[b], "o", ms=3, color="0.45", label="cases (full model)")
         axis.plot(designs[a], designs[b], ".", ms=3, color="tab:red", label="surrogate Pareto set")
@@ -134,7 +147,7 @@ def pareto_plots(outcome, table, cloud, designs, confirmed, path: Path) -> Path:
         axis.set_xlabel(a)
         axis.set_ylabel(b)
         axis.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=7)
+    axes[0].legend(fontsize=7)
     figure.suptitle("Pareto set of the surrogates and its confirmation")
     figure.tight_layout()
     return save(figure, path)
