@@ -230,7 +230,7 @@ def _finite_or_inf(value: float) -> float:
 def confirm(study: Study, outcome: OptimiseOutcome, designs, out: Path, executor, progress):
     """Step 5: run ``confirm`` designs spread over the surrogate's Pareto set on the full
     model; fills ``outcome.confirmed`` and the count of non-dominated confirmed designs."""
-    from fsae_mbs.studies.runner import run_study
+    from fsae_mbs.studies.runner import run_study, study_tasks
     from fsae_mbs.studies.store import StudyReader
 
     count = study.optimise.confirm
@@ -244,11 +244,14 @@ def confirm(study: Study, outcome: OptimiseOutcome, designs, out: Path, executor
         study, name=f"{study.name}_confirm", design=Design("csv", file=csv)
     )
     run_study(confirm_study, out / "confirm", executor, resume=True, progress=progress)
+    # this run's picks only: the store keeps the confirmations of earlier surrogate runs
+    pick_of = {task.case_id: task.index for task in study_tasks(confirm_study)}
     table = StudyReader(out / "confirm").table()
-    table = table[table["feasible"].astype(bool)].sort_values("case_index")
+    table = table[table["case_id"].isin(pick_of) & table["feasible"].astype(bool)]
+    table = table.assign(pick=table["case_id"].map(pick_of)).sort_values("pick")
     actual = scores(study, table, outcome.kept)
     front = pareto_mask(actual)
-    predicted = picks.iloc[table["case_index"].to_numpy()]
+    predicted = picks.iloc[table["pick"].to_numpy()]
     outcome.confirmed = [
         {
             "case_id": row.case_id,

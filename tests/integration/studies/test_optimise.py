@@ -146,3 +146,19 @@ def test_a_confirmed_design_gets_its_clicks(tmp_path):
     for row in outcome.confirmed:
         assert row["front.damper_clicks.bump_low"] in (0, 1, 2, 3, 4, 5)
         assert row["min:wear"] == pytest.approx(row["predicted min:wear"], rel=0.05, abs=0.2)
+
+
+def test_a_rerun_confirms_only_its_own_picks(tmp_path):
+    """The confirmation store keeps earlier runs' designs (resume): a rerun whose
+    surrogates pick other designs counts and compares only its own."""
+    import dataclasses
+
+    from fsae_mbs.studies.executors import LocalPool
+
+    study = trade_off_study(tmp_path, samples=16, confirm=2, surrogates='["quadratic"]')
+    run_optimisation(study, tmp_path / "out", LocalPool(2), progress=False)
+    other = dataclasses.replace(study, optimise=dataclasses.replace(study.optimise, seed=7))
+    outcome = run_optimisation(other, tmp_path / "out", LocalPool(2), progress=False)
+    assert len(outcome.confirmed) <= 2
+    for row in outcome.confirmed:
+        assert row["min:wear"] == pytest.approx(row["predicted min:wear"], rel=0.05, abs=0.2)
