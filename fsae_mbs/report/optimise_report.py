@@ -78,7 +78,7 @@ def error_curve_plot(outcome, path: Path) -> Path:
     axes[0].set_ylabel("CV error std / value std")
     axes[0].legend(fontsize=8)
     figure.suptitle("Cross-validated surrogate error against the sample size")
-    figure.tight_layout()
+    figure.tight_layout(rect=(0, 0, 1, 0.97))  # room for the suptitle
     return save(figure, path)
 
 
@@ -102,7 +102,7 @@ def prediction_plot(outcome, table, predictions, path: Path) -> Path:
         axis.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
     figure.suptitle("Surrogates: k-fold predictions against the full model")
-    figure.tight_layout()
+    figure.tight_layout(rect=(0, 0, 1, 0.97))  # room for the suptitle
     return save(figure, path)
 
 
@@ -149,7 +149,7 @@ def pareto_plots(outcome, table, cloud, designs, confirmed, path: Path) -> Path:
         axis.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     figure.suptitle("Pareto set of the surrogates and its confirmation")
-    figure.tight_layout()
+    figure.tight_layout(rect=(0, 0, 1, 0.97))  # room for the suptitle
     return save(figure, path)
 
 
