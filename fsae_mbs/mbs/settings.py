@@ -4,7 +4,8 @@ Units SI (s, m/s); frame of the road: see :mod:`fsae_mbs.mbs.road`.
 
 The solver defaults were chosen by measurement (``benchmarks/bench_mbs.py`` and the
 step-size convergence test ``tests/integration/mbs/test_convergence.py``): implicit
-generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-4, Eigen sparse LU.
+generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-4 (Jacobian renewed
+when an iteration shrinks the residual by less than 10x: simulation.py), Eigen sparse LU.
 Tolerance 1e-4 takes 13 % fewer Newton iterations than 1e-5 and changes the convergence
 test's manoeuvre by at most a ninth of the step-halving tolerance; 1e-3 fails the
 acceleration tolerance. Larger steps were measured and refused: at 3 ms the wheel-spin

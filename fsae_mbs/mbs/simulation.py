@@ -38,6 +38,13 @@ from fsae_mbs.mbs.static import quiet, solve_static
 from fsae_mbs.result import Result, vehicle_hashes
 from fsae_mbs.units import RPM
 
+#: Modified Newton renews its Jacobian when a step's residual shrinks by less than this
+#: factor per iteration (Exudyn's default 0.5). The chassis turns the stored Jacobian stale
+#: within a few steps in a turn; renewing it sooner cut the benchmark turn from 4.61 to
+#: 3.08 iterations a step (49 Jacobians in 5000 steps instead of 14) and its solve time
+#: by 11 %, the steady lateral acceleration moving by 5e-6 (benchmarks/bench_mbs.py).
+MODIFIED_NEWTON_CONTRACTIVITY = 0.1
+
 
 class _LazyChannels(Mapping):
     """The channel mapping a driver sees, computed only if the driver reads it."""
@@ -162,6 +169,7 @@ class Simulation:
         ti.adaptiveStep = True
         ti.minimumStepSize = s.step_s / 64.0
         ti.newton.useModifiedNewton = s.modified_newton
+        ti.newton.modifiedNewtonContractivity = MODIFIED_NEWTON_CONTRACTIVITY
         ti.newton.relativeTolerance = s.newton_relative_tolerance
         ti.newton.absoluteTolerance = 1e-8
         ti.newton.maxIterations = 12
