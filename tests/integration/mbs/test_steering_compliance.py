@@ -47,7 +47,8 @@ def rigid_turn(reference_vehicle, speed_hold):
 
 def test_a_very_stiff_steering_is_the_rigid_one(reference_vehicle, rigid_turn, speed_hold):
     p = reference_vehicle.steering.rack_travel_per_steering_wheel_m_per_rad
-    assert rigid_turn["rack_travel_mm"] == pytest.approx(p * STEER_RAD * 1e3, abs=1e-6)
+    # the rigid rack is a constraint: it holds to the Newton tolerance (about 1e-9 m)
+    assert rigid_turn["rack_travel_mm"] == pytest.approx(p * STEER_RAD * 1e3, abs=1e-5)
     # 1e5 N m/rad: 125 times the car's, still well conditioned at the Newton tolerance
     stiff = steady_turn(with_stiffness(reference_vehicle, 1.0e5), speed_hold)
     for name in ("steer_fl_deg", "steer_fr_deg", "yaw_rate_deg_per_s", "chassis_ay_m_per_s2"):

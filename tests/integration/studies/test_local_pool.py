@@ -112,7 +112,9 @@ def test_a_changed_vehicle_file_makes_new_case_ids(toy_study, car_copy, tmp_path
 
 
 def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
-    path = toy_study(options="sleep_s = 0.3")
+    # 1 s a case: the study must still be running when the signal comes, even on a
+    # loaded machine (at 0.3 s a case one CI run finished the study before it)
+    path = toy_study(options="sleep_s = 1.0")
     out = tmp_path / "out"
     command = [
         sys.executable,
