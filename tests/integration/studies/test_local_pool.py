@@ -111,6 +111,14 @@ def test_a_changed_vehicle_file_makes_new_case_ids(toy_study, car_copy, tmp_path
     assert len(before) == 6 and not before & after
 
 
+def _like_a_terminal() -> None:
+    """In the command's process before it starts: SIGINT delivered and handled as from a
+    terminal. A child inherits an ignored or blocked SIGINT from the test process, which
+    earlier tests of the suite may leave so (seen in CI: the command never got it)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
     # 1 s a case: the study must still be running when the signal comes, even on a
     # loaded machine (at 0.3 s a case one CI run finished the study before it)
@@ -130,7 +138,8 @@ def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
         "--no-progress",
     ]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), *sys.path])}
-    process = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               preexec_fn=_like_a_terminal)  # fmt: skip
     deadline = time.monotonic() + 60.0
     while not list((out / "cases").glob("case-*.parquet")) and time.monotonic() < deadline:
         time.sleep(0.1)
