@@ -120,8 +120,8 @@ def _like_a_terminal() -> None:
 
 
 def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
-    # 1 s a case: the study must still be running when the signal comes, even on a
-    # loaded machine (at 0.3 s a case one CI run finished the study before it)
+    # 1 s a case: the study is still running when the signal comes, even on a loaded
+    # machine (a margin; the CI failure this once seemed to explain was _like_a_terminal's)
     path = toy_study(options="sleep_s = 1.0")
     out = tmp_path / "out"
     command = [
