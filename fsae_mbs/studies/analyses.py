@@ -3,8 +3,9 @@
 A study runs one analysis per case: an FSAE event (full or quick), several events one
 after another (``kind = "events"``: their metrics named ``"event.metric"``), the
 quasi-static lap on a track, the minimum-lap-time optimal control on a track, or a Python
-function named ``"module:function"`` (a user's own analysis). :func:`run_analysis` is the only place
-that calls into them, and every call returns an :class:`~fsae_mbs.result.Outcome`.
+function named ``"module:function"`` (a user's own analysis). :func:`run_analysis` is the
+only place that calls into them, and every call returns an
+:class:`~fsae_mbs.result.Outcome`.
 """
 
 from __future__ import annotations

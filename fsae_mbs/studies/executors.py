@@ -30,7 +30,6 @@ from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.io.vehicle_toml", "fsae_mbs.tyre")
 PRELOAD_BY_KIND = {
     "event": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
-    "events": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
     "lap": (
         "fsae_mbs.lapsim.lap",
         "fsae_mbs.lapsim.envelope",
@@ -41,6 +40,7 @@ PRELOAD_BY_KIND = {
     ),
     "ocp": ("fsae_mbs.ocp.problem", "fsae_mbs.track"),
 }
+PRELOAD_BY_KIND["events"] = PRELOAD_BY_KIND["event"]  # the same models, several a case
 _POLL_S = 0.5
 #: Cases a local worker process runs before it exits, by kind (default one): a lap takes
 #: about as long as a process's start and exit.
