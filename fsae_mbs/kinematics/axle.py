@@ -139,8 +139,18 @@ def ackermann_percent(delta_left: np.ndarray, delta_right: np.ndarray, vehicle) 
     return np.where(defined, 100.0 * (inner - outer) / denominator, 0.0)
 
 
-def roll_rates(vehicle, axle: str, corners=None) -> dict[str, float]:
+def roll_rates(vehicle, axle: str, corners=None, sweep=None) -> dict[str, float]:
     """Design-position rates of the axle in roll (central differences, per rad).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    axle : {"front", "rear"}
+    corners : dict, optional
+        Ready :func:`axle_corners`.
+    sweep : dict, optional
+        A :func:`sweep_roll` whose last two roll angles are ``-ROLL_STEP_RAD`` and
+        ``+ROLL_STEP_RAD`` (so that a caller's own sweep carries them: saves a solve).
 
     Returns
     -------
@@ -149,12 +159,15 @@ def roll_rates(vehicle, axle: str, corners=None) -> dict[str, float]:
         ``camber_left/right``, ``road_wheel_angle_left/right`` (rad/rad),
         ``roll_centre_lateral`` (m/rad).
     """
-    corners = corners or axle_corners(vehicle, axle)
     h = ROLL_STEP_RAD
-    roll = sweep_roll(vehicle, axle, np.array([-h, h]), corners)
+    if sweep is None:
+        sweep = sweep_roll(vehicle, axle, np.array([-h, h]), corners)
+    elif not np.allclose(sweep["roll_deg"][-2:], np.array([-h, h]) * DEG, rtol=0, atol=1e-12):
+        raise ValueError("the sweep's last two roll angles must be -/+ ROLL_STEP_RAD")
+    roll = sweep
 
     def rate(values) -> float:
-        return float((values[1] - values[0]) / (2.0 * h))
+        return float((values[-1] - values[-2]) / (2.0 * h))
 
     out = {"arb_twist": rate(roll["arb_twist_deg"]) / DEG}
     out["roll_centre_lateral"] = rate(roll["roll_centre_lateral_mm"]) / MM
@@ -166,9 +179,13 @@ def roll_rates(vehicle, axle: str, corners=None) -> dict[str, float]:
     return out
 
 
-def roll_stiffness(vehicle, axle: str, corners=None) -> dict[str, float]:
-    """Suspension roll stiffness of the axle at design, N m/rad (springs, bar, total)."""
-    return _roll_stiffness_from_rates(vehicle, axle, roll_rates(vehicle, axle, corners))
+def roll_stiffness(vehicle, axle: str, corners=None, sweep=None) -> dict[str, float]:
+    """Suspension roll stiffness of the axle at design, N m/rad (springs, bar, total).
+
+    ``corners`` and ``sweep`` as :func:`roll_rates` takes them.
+    """
+    rates = roll_rates(vehicle, axle, corners, sweep)
+    return _roll_stiffness_from_rates(vehicle, axle, rates)
 
 
 def _roll_stiffness_from_rates(vehicle, axle: str, rates: dict[str, float]) -> dict[str, float]:

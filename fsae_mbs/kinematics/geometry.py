@@ -30,6 +30,7 @@ from fsae_mbs.kinematics.solver import (
     UPRIGHT_LINKS,
     Drive,
     UprightModel,
+    UprightPose,
     design_pose,
     solve_upright,
 )
@@ -188,21 +189,26 @@ def _upright(raw, lengths, sign, shim, dl) -> UprightModel:
     )
 
 
-def _assemble(raw, lengths, sign, shim, dl):
+def _assemble(raw, lengths, sign, shim, dl, guess=None):
+    """Camber and toe, rad, and the pose of the upright with this shim and tie-rod change
+    (Newton from ``guess``, a nearby pose, or from design)."""
     model = _upright(raw, lengths, sign, shim, dl)
     drive = Drive("height", height=np.array([model.wheel_center[2]]))
-    pose = solve_upright(model, drive, np.zeros(1), guess=design_pose(model, 1))
+    start = design_pose(model, 1) if guess is None else UprightPose(guess.p.copy(), guess.R.copy())
+    pose = solve_upright(model, drive, np.zeros(1), guess=start)
     camber, toe = camber_and_toe(pose.R[0] @ model.spin_axis, sign)
     return np.array([float(camber), float(toe)]), pose
 
 
 def _align(raw, lengths, sign, camber_target, toe_target):
-    """Shim and tie-rod change that give the set-up's camber and toe (2x2 Newton)."""
+    """Shim and tie-rod change that give the set-up's camber and toe (2x2 Newton; each
+    assembly starts from the last pose)."""
     target = np.array([camber_target, toe_target])
     x = np.zeros(2)
     step = 1e-6
+    pose = None
     for _ in range(12):
-        value, pose = _assemble(raw, lengths, sign, *x)
+        value, pose = _assemble(raw, lengths, sign, *x, guess=pose)
         error = value - target
         if np.max(np.abs(error)) < ALIGNMENT_TOLERANCE_RAD:
             return float(x[0]), float(x[1]), pose
@@ -210,7 +216,7 @@ def _align(raw, lengths, sign, camber_target, toe_target):
         for k in range(2):
             dx = np.zeros(2)
             dx[k] = step
-            jac[:, k] = (_assemble(raw, lengths, sign, *(x + dx))[0] - value) / step
+            jac[:, k] = (_assemble(raw, lengths, sign, *(x + dx), guess=pose)[0] - value) / step
         x = x - np.linalg.solve(jac, error)
     raise AssemblyError(
         f"static alignment not reached: camber {np.degrees(camber_target):.3f} deg, "

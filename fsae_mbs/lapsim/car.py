@@ -307,20 +307,21 @@ class QuasiStaticCar:
         axle_loads = self._axle_loads(v, ax)
         transfer, roll = self._lateral_transfer(ay, axle_loads)
         static = self.static_axle_loads_n()
-        loads, cambers, incl, travels = [], [], [], []
+        loads, cambers, travels = [], [], []
         for index, axle in enumerate(("front", "rear")):
             summary = self.suspension.axle(axle)
             travel = (axle_loads[index] - static[axle]) / (2.0 * summary.wheel_rate_n_per_m)
             travels.append(travel)
-            for side, sign in (("left", -1.0), ("right", 1.0)):
-                loads.append(0.5 * axle_loads[index] + sign * transfer[index])
-                camber = summary.camber_rad(side, travel, roll)
-                cambers.append(camber)
-                incl.append(camber if side == "right" else -camber)
+            half = 0.5 * axle_loads[index]
+            loads += [half - transfer[index], half + transfer[index]]
+            cambers += summary.cambers_rad(travel, roll)
+        camber = np.array(cambers)
+        # ISO inclination: the car's camber on the right wheels, its opposite on the left
+        sign = np.array([-1.0, 1.0, -1.0, 1.0]).reshape((4,) + (1,) * (camber.ndim - 1))
         return {
             "fz_n": np.array(loads),
-            "camber_rad": np.array(cambers),
-            "inclination_rad": np.array(incl),
+            "camber_rad": camber,
+            "inclination_rad": sign * camber,
             "roll_rad": roll,
             "travel_m": np.array(travels),
         }

@@ -37,7 +37,7 @@ N_THETA = 25  #: lateral-use nodes, theta from 0 to pi/2
 #: Width of the final bracket of every limit, m/s^2 (1e-8 g: the lap time moves by under
 #: 1e-7 s against 1e-10, and the search takes fewer steps).
 TOLERANCE = 1e-7
-ITP_K1, ITP_SLACK = 0.1, 1  #: truncation factor (per bracket width) and steps beyond bisection
+ITP_K1, ITP_SLACK = 0.02, 3  #: truncation factor (per bracket width) and steps beyond bisection
 FEASIBILITY_MARGIN = 1e-9
 
 
@@ -234,15 +234,18 @@ def _build_tyre_limits(car: QuasiStaticCar, max_load_n: float) -> dict:
 
 class _SpeedTerms:
     """What depends on the speed alone, found once per grid: resistance, drive force,
-    rotating masses and an upper bound of the accelerations (4 times gravity and
-    downforce over the mass)."""
+    rotating masses and an upper bound of the tyres' accelerations: no tyre gives more
+    than ``mu_max`` times its load, so no acceleration exceeds ``mu_max`` times gravity
+    and downforce over the mass (0.1 % added)."""
 
-    def __init__(self, car: QuasiStaticCar, v):
+    def __init__(self, car: QuasiStaticCar, v, mu_max: float):
         self.v = v
         self.resistance_n = car.resistance_n(v)
         self.drive_n = car.drive.force_n(v)
         self.front_wheels_kg, self.driven_kg = car.drive.rotating_masses_kg(v)
-        self.grip_bound = 4.0 * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
+        self.grip_bound = (
+            1.001 * mu_max * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
+        )
 
     def take(self, index) -> _SpeedTerms:
         """The terms at ``index`` of the flattened speeds."""
@@ -310,7 +313,9 @@ class _Limits:
     def traction_margin(self, terms: _SpeedTerms, ax, ay, caps):
         """How far the tyres are inside their limits accelerating the car at ``ax`` while
         turning at ``ay``: >= 0 exactly where they can (the smallest slack; forces over the
-        weight). Any drive torque is taken as available (the engine's limit is
+        weight), and no lower than -1: an axle lifted off the road has no lateral
+        capacity, and its use of about 1e11 would leave the search's interpolation
+        nothing to go on. Any drive torque is taken as available (the engine's limit is
         :meth:`grid_limits`'s closed form).
 
         The rear tyres push the car and spin up the front wheels
@@ -320,7 +325,8 @@ class _Limits:
         tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
         capacity, use = self.drive_capacity(caps[0], caps[1], ay)
         margin = (capacity + FEASIBILITY_MARGIN - tyre_force) / car.weight_n
-        return np.minimum(margin, 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1]))
+        lateral = 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1])
+        return np.maximum(np.minimum(margin, lateral), -1.0)
 
     def brake_margin(self, terms: _SpeedTerms, decel, ay, caps):
         """As :meth:`traction_margin`, braking at ``decel`` (> 0) while turning at ``ay``
@@ -336,7 +342,7 @@ class _Limits:
             axle_use = use[index // 2]
             spare = braking[index] * np.sqrt(np.clip(1.0 - axle_use**2, 0.0, 1.0))
             slack = np.minimum(slack, spare + FEASIBILITY_MARGIN - 0.5 * share * force)
-        return np.minimum(margin, slack / car.weight_n)
+        return np.maximum(np.minimum(margin, slack / car.weight_n), -1.0)
 
     # -- limits -------------------------------------------------------------------------
     def cornering_limits(self, speeds) -> dict:
@@ -346,7 +352,7 @@ class _Limits:
         """
         car = self.car
         sign = np.repeat([1.0, -1.0], speeds.size)
-        terms = _SpeedTerms(car, np.tile(speeds, 2))
+        terms = _SpeedTerms(car, np.tile(speeds, 2), self.peaks.mu_max)
 
         def margin(ay_abs, index):
             ay, at = sign[index] * ay_abs, terms.take(index)
@@ -375,18 +381,20 @@ class _Limits:
         limit is linear in ax, ``(m + m_rot) ax + R <= F_drive``, so the forward limit
         is the smaller of it and the traction limit, within the bracket ``[coast,
         (F_drive - R) / m]`` a search over both would scan. The brake-torque limit
-        never binds inside the braking bracket (its top is that limit).
+        never binds inside the braking bracket (its top is that limit, or the grip
+        bound where that is lower).
         """
         car = self.car
         sides = tuple(ay_by_side)
         shape = ay_by_side[sides[0]].shape
         v = np.broadcast_to(speeds[:, None], (len(sides), *shape))
         ay = np.stack([ay_by_side[side] for side in sides])
-        terms = _SpeedTerms(car, v)
+        terms = _SpeedTerms(car, v, self.peaks.mu_max)
         mass, resistance = car.mass_kg, terms.resistance_n
         coast_accel, coast_decel = -resistance / mass, resistance / mass
         low = np.concatenate([coast_accel, coast_decel])
-        high = np.concatenate([terms.grip_bound, coast_decel + car.max_brake_force_n() / mass])
+        brake_top = np.minimum(car.max_brake_force_n(), mass * terms.grip_bound) / mass
+        high = np.concatenate([terms.grip_bound, coast_decel + brake_top])
         n = len(sides)
         flat_terms, flat_ay, size = terms.take(slice(None)), ay.ravel(), ay.size
 
@@ -427,7 +435,10 @@ def _largest_feasible(low, high, margin, at_low=None, at_high=None):
     Oliveira and Takahashi, ACM TOMS 47, 2021): false position steered towards the
     midpoint, so that the bracket always holds the boundary and needs at most
     :data:`ITP_SLACK` steps more than bisection, while smooth margins converge
-    superlinearly.
+    superlinearly. Its false position is the Illinois one (the value of an end kept
+    twice running is halved), so that a margin bent like a minimum of two limits is
+    approached from both sides instead of creeping in from one until the projection
+    falls back to bisection.
     """
     low, high = np.array(low, float), np.array(high, float)
     everywhere = np.arange(low.size)
@@ -442,6 +453,7 @@ def _largest_feasible(low, high, margin, at_low=None, at_high=None):
     n_max = int(np.ceil(np.log2(max(float(width.max(initial=0.0)), TOLERANCE) / TOLERANCE)))
     n_max += ITP_SLACK
     k1 = ITP_K1 / np.maximum(width, TOLERANCE)
+    moved = np.zeros(active.size)  # +1 where the low end moved last, -1 the high end
     for j in range(n_max):
         if active.size == 0:
             break
@@ -453,15 +465,23 @@ def _largest_feasible(low, high, margin, at_low=None, at_high=None):
         delta = k1 * width**2
         truncated = np.where(delta <= np.abs(middle - falsi), falsi + sign * delta, middle)
         x = np.where(np.abs(truncated - middle) <= radius, truncated, middle - sign * radius)
+        # at least half the tolerance from either end (Brent's rule): a step that lands on
+        # a bracket end it cannot move, as false position next to a zero of the margin
+        # does, instead closes the bracket from the other side
+        x = np.clip(x, low + epsilon, high - epsilon)
         f = margin(x, active)
         ok = f >= 0.0
+        # Illinois: an end kept twice running has its value halved in the interpolation
+        f_high = np.where(ok & (moved > 0.0), 0.5 * f_high, f_high)
+        f_low = np.where(~ok & (moved < 0.0), 0.5 * f_low, f_low)
+        moved = np.where(ok, 1.0, -1.0)
         low, f_low = np.where(ok, x, low), np.where(ok, f, f_low)
         high, f_high = np.where(ok & (f > 0.0), high, x), np.where(ok, f_high, f)
         done = high - low <= TOLERANCE
         result[active[done]] = low[done]
         keep = ~done
-        active, low, high, f_low, f_high, k1 = (
-            a[keep] for a in (active, low, high, f_low, f_high, k1)
+        active, low, high, f_low, f_high, k1, moved = (
+            a[keep] for a in (active, low, high, f_low, f_high, k1, moved)
         )
     result[active] = low
     return result

@@ -315,30 +315,39 @@ class _Passes:
         self.gears = drive.gear(speeds).tolist()
         self.shift_time = drive.powertrain.shift_time_s
 
-    def limit(self, name: str, i: int, v: float) -> float:
-        """The envelope's ``name`` limit at point ``i`` and speed ``v``, m/s^2."""
-        x = v * self.inv_dv
-        j = int(x)
-        if j > self.n_speeds - 2:
-            j = self.n_speeds - 2
-        f = x - j
-        if f > 1.0:
-            f = 1.0
-        side = self.side[i]
-        ay_max = self.ay_max[side]
-        limit = ay_max[j] + (ay_max[j + 1] - ay_max[j]) * f
-        use = v * v * self.kappa[i] / limit if limit > 0.0 else 1.0
-        t = math.asin(use if use < 1.0 else 1.0) * self.inv_dtheta
-        k = int(t)
-        if k > self.n_theta - 2:
-            k = self.n_theta - 2
-        g = t - k
-        table = self.tables[name][side]
-        base = j * self.n_theta + k
-        low = table[base] + (table[base + 1] - table[base]) * g
-        base += self.n_theta
-        high = table[base] + (table[base + 1] - table[base]) * g
-        return low + (high - low) * f
+    def limiter(self, name: str):
+        """``limit(i, v)``: the envelope's ``name`` limit at point ``i`` and speed ``v``,
+        m/s^2, as a closure over plain floats (the passes' inner loop calls it)."""
+        inv_dv, inv_dtheta = self.inv_dv, self.inv_dtheta
+        j_top, k_top, n_theta = self.n_speeds - 2, self.n_theta - 2, self.n_theta
+        kappa, sides, ay_max_by_side = self.kappa, self.side, self.ay_max
+        tables, asin = self.tables[name], math.asin
+
+        def limit(i: int, v: float) -> float:
+            x = v * inv_dv
+            j = int(x)
+            if j > j_top:
+                j = j_top
+            f = x - j
+            if f > 1.0:
+                f = 1.0
+            side = sides[i]
+            ay_max = ay_max_by_side[side]
+            ay_limit = ay_max[j] + (ay_max[j + 1] - ay_max[j]) * f
+            use = v * v * kappa[i] / ay_limit if ay_limit > 0.0 else 1.0
+            t = asin(use if use < 1.0 else 1.0) * inv_dtheta
+            k = int(t)
+            if k > k_top:
+                k = k_top
+            g = t - k
+            table = tables[side]
+            base = j * n_theta + k
+            low = table[base] + (table[base + 1] - table[base]) * g
+            base += n_theta
+            high = table[base] + (table[base + 1] - table[base]) * g
+            return low + (high - low) * f
+
+        return limit
 
     def _coast(self, v):
         x = min(v * self.inv_dv, self.n_speeds - 1.0)
@@ -356,7 +365,8 @@ class _Passes:
         from the last of them.
         """
         n = len(self.v_limit)
-        limit, ds, v_limit = self.limit, self.ds, self.v_limit
+        accel, ds, v_limit = self.limiter("ax_accel_m_per_s2"), self.ds, self.v_limit
+        coast, gear_at, within, sqrt = self._coast, self._gear, self._within_limits, math.sqrt
         out = [0.0] * n
         out[0] = v = v0
         first = 0
@@ -364,27 +374,27 @@ class _Passes:
             first = min(len(prefix), n) - 1
             out[: first + 1] = prefix[: first + 1]
             v = out[first]
-        gear, cut, v_shift = self._gear(v), 0.0, 0.0
+        gear, cut, v_shift = gear_at(v), 0.0, 0.0
         for i in range(first, n - 1):
-            a1 = self._coast(v) if cut > 0.0 else limit("ax_accel_m_per_s2", i, v)
+            a1 = coast(v) if cut > 0.0 else accel(i, v)
             step = ds[i]
             w = v * v + 2.0 * a1 * step
-            predicted = math.sqrt(w) if w > 0.0 else 0.0
+            predicted = sqrt(w) if w > 0.0 else 0.0
             if cut > 0.0:
-                a2 = self._coast(predicted)
+                a2 = coast(predicted)
             else:
-                a2 = limit("ax_accel_m_per_s2", i + 1, predicted)
+                a2 = accel(i + 1, predicted)
             w = v * v + (a1 + a2) * step
-            new = math.sqrt(w) if w > 0.0 else 0.0
+            new = sqrt(w) if w > 0.0 else 0.0
             capped = new >= v_limit[i + 1]
             if capped:
                 new = v_limit[i + 1]
             if cut <= 0.0:
-                new = self._within_limits("ax_accel_m_per_s2", i + 1, v, a1, new, step)
+                new = within(accel, i + 1, v, a1, new, step)
                 capped = capped and new >= v_limit[i + 1]
             if cut > 0.0:
                 cut -= 2.0 * step / (v + new) if v + new > 0.0 else cut
-            new_gear = self._gear(new)
+            new_gear = gear_at(new)
             if new_gear > gear:
                 if self.shift_time > 0.0 and not capped:
                     cut = self.shift_time  # torque cut of the upshift: coast meanwhile
@@ -394,7 +404,8 @@ class _Passes:
             out[i + 1] = v = new
         return np.array(out)
 
-    def _within_limits(self, name, end, v, a_start, new, step, iterations=50):
+    @staticmethod
+    def _within_limits(limit, end, v, a_start, new, step, iterations=50):
         """The step's end speed, lowered where its acceleration exceeds both ends' limits.
 
         The predictor-corrector takes the end limit at the predicted speed; where the
@@ -407,9 +418,9 @@ class _Passes:
 
         Parameters
         ----------
-        name : str
-            The envelope table: ``"ax_accel_m_per_s2"`` (forward pass) or
-            ``"ax_brake_m_per_s2"`` (backward pass, decelerations).
+        limit : callable
+            The :meth:`limiter` of the pass's table: ``"ax_accel_m_per_s2"`` (forward
+            pass) or ``"ax_brake_m_per_s2"`` (backward pass, decelerations).
         end : int
             Point at the step's end (in the pass's direction).
         v, a_start : float
@@ -420,13 +431,13 @@ class _Passes:
             Step length, m.
         """
         rate = (new * new - v * v) / (2.0 * step)
-        if rate <= a_start or rate <= self.limit(name, end, new):
+        if rate <= a_start or rate <= limit(end, new):
             return new
 
         def slack(u):  # >= 0 where u is within the trapezoidal step
-            return v * v + (a_start + self.limit(name, end, u)) * step - u * u
+            return v * v + (a_start + limit(end, u)) * step - u * u
 
-        w = v * v + 2.0 * min(a_start, self.limit(name, end, new)) * step
+        w = v * v + 2.0 * min(a_start, limit(end, new)) * step
         low, high = math.sqrt(w) if w > 0.0 else 0.0, new
         if slack(low) < 0.0:
             return low  # the limits rise with speed here: the smaller end limit holds
@@ -441,18 +452,19 @@ class _Passes:
     def backward(self, v_end: float) -> np.ndarray:
         """Braking-limited speeds, integrated from the end towards the start."""
         n = len(self.v_limit)
-        limit, ds, v_limit = self.limit, self.ds, self.v_limit
+        brake, ds, v_limit = self.limiter("ax_brake_m_per_s2"), self.ds, self.v_limit
+        within, sqrt = self._within_limits, math.sqrt
         out = [0.0] * n
         out[-1] = v = v_end
         for i in range(n - 2, -1, -1):
-            d1 = limit("ax_brake_m_per_s2", i + 1, v)
+            d1 = brake(i + 1, v)
             step = ds[i]
-            predicted = math.sqrt(v * v + 2.0 * d1 * step)
-            d2 = limit("ax_brake_m_per_s2", i, predicted)
-            new = math.sqrt(v * v + (d1 + d2) * step)
+            predicted = sqrt(v * v + 2.0 * d1 * step)
+            d2 = brake(i, predicted)
+            new = sqrt(v * v + (d1 + d2) * step)
             if new > v_limit[i]:
                 new = v_limit[i]
-            new = self._within_limits("ax_brake_m_per_s2", i, v, d1, new, step)
+            new = within(brake, i, v, d1, new, step)
             out[i] = v = new
         return np.array(out)
 
@@ -473,12 +485,13 @@ class _Passes:
         clutch_force = pt.clutch_capacity_nm * ratio * eta / radius
         omega = pt.launch_speed_rpm * RPM
         limiter = pt.limiter_speed_rpm * RPM
+        traction = self.limiter("ax_traction_m_per_s2")
         v, out = 0.0, [0.0]
         for i, step in enumerate(self.ds):
             h = step / substeps
             for _ in range(substeps):
                 resistance = float(car.resistance_n(v))
-                grip = self.limit("ax_traction_m_per_s2", i, v)
+                grip = traction(i, v)
                 a = min(grip, (clutch_force - resistance) / mass)
                 clutch = (mass * a + resistance) * radius / (ratio * eta)
                 torque = float(pt.full_load_torque_nm(omega / RPM)) if omega < limiter else 0.0

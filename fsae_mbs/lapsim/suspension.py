@@ -84,23 +84,22 @@ class AxleSummary:
             left_camber_per_roll * roll,
         )
 
-    def camber_rad(self, side: str, travel_m, roll_rad) -> np.ndarray:
-        """Camber of the wheel on ``side`` (car convention), rad.
+    def cambers_rad(self, travel_m, roll_rad) -> tuple[np.ndarray, np.ndarray]:
+        """Cambers of the left and the right wheel (car convention), rad.
 
         Parameters
         ----------
-        side : {'left', 'right'}
         travel_m : array_like
-            Wheel travel from heave and pitch (+ bump), m.
+            Wheel travel from heave and pitch (+ bump, the same both sides), m.
         roll_rad : array_like
             Body roll, rad (+ right side down).
         """
-        mirror = 1.0 if side == "left" else -1.0
-        bump = np.interp(travel_m, self.bump_travel_m, self.bump_camber_change_rad)
-        roll = np.interp(
-            mirror * np.asarray(roll_rad), self.roll_angle_rad, self.roll_camber_change_left_rad
+        roll = np.asarray(roll_rad)
+        base = self.static_camber_rad + np.interp(
+            travel_m, self.bump_travel_m, self.bump_camber_change_rad
         )
-        return self.static_camber_rad + bump + roll
+        curve = self.roll_angle_rad, self.roll_camber_change_left_rad
+        return base + np.interp(roll, *curve), base + np.interp(-roll, *curve)
 
 
 @dataclass(frozen=True)
@@ -136,26 +135,28 @@ def axle_summary(vehicle, axle: str) -> AxleSummary:
     axle : {"front", "rear"}
     """
     from fsae_mbs.kinematics import axle_corners, roll_stiffness, sweep_roll
+    from fsae_mbs.kinematics.axle import ROLL_STEP_RAD
 
     corners = axle_corners(vehicle, axle)
-    left = corners["left"]
     travel = np.linspace(-BUMP_RANGE_M, BUMP_RANGE_M, N_SAMPLES)
-    bump = left.sweep_bump(travel)
-    design = left.solve(0.0)
-    camber0 = float(np.radians(design["camber_deg"]))
+    bump = corners["left"].sweep_bump(np.append(travel, 0.0))  # the last point: design
+    camber0 = float(np.radians(bump["camber_deg"][-1]))
     roll = np.linspace(-ROLL_RANGE_RAD, ROLL_RANGE_RAD, N_SAMPLES)
-    rolled = sweep_roll(vehicle, axle, np.append(roll, 0.0), corners)
-    roll_centre = float(rolled["roll_centre_height_mm"][-1]) * 1e-3
-    roll_camber = np.radians(rolled["left"]["camber_deg"][:-1]) - camber0
-    stiffness = roll_stiffness(vehicle, axle, corners)["total"]
+    # One sweep: the curve, design, and the two points of the roll stiffness's difference.
+    rolled = sweep_roll(
+        vehicle, axle, np.concatenate([roll, [0.0, -ROLL_STEP_RAD, ROLL_STEP_RAD]]), corners
+    )
+    roll_centre = float(rolled["roll_centre_height_mm"][-3]) * 1e-3
+    roll_camber = np.radians(rolled["left"]["camber_deg"][:-3]) - camber0
+    stiffness = roll_stiffness(vehicle, axle, corners, sweep=rolled)["total"]
     return AxleSummary(
         track_m=vehicle.axle(axle).track_m,
         roll_centre_height_m=roll_centre,
-        wheel_rate_n_per_m=float(design["wheel_rate_n_per_m"]),
+        wheel_rate_n_per_m=float(bump["wheel_rate_n_per_m"][-1]),
         roll_stiffness_nm_per_rad=float(stiffness),
         static_camber_rad=camber0,
         bump_travel_m=travel,
-        bump_camber_change_rad=np.radians(bump["camber_deg"]) - camber0,
+        bump_camber_change_rad=np.radians(bump["camber_deg"][:-1]) - camber0,
         roll_angle_rad=roll,
         roll_camber_change_left_rad=roll_camber,
     )

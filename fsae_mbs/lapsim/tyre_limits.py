@@ -231,6 +231,8 @@ class CornerPeaks:
         self._traction = np.stack([m["fx_peak_traction"] for m in mu]).ravel()
         self._braking = np.stack([m["fx_peak_braking"] for m in mu]).ravel()
         self._corners = np.arange(len(limits))
+        #: The largest friction coefficient of any peak of any tyre (a bound of the grip).
+        self.mu_max = float(max(t.max() for t in (self._lateral, self._traction, self._braking)))
 
     def weights(self, fz, gamma):
         """Grid weights of loads and inclinations of shape ``(n_corners, ...)``."""
@@ -260,8 +262,8 @@ class CornerPeaks:
         base = block * (self.loads_n.size * ng) + cell
         t00, t01 = flat_table.take(base), flat_table.take(base + 1)
         t10, t11 = flat_table.take(base + ng), flat_table.take(base + ng + 1)
-        mu = (t00 * (1 - fj) + t01 * fj) * (1 - fi) + (t10 * (1 - fj) + t11 * fj) * fi
-        return mu * load
+        low, high = t00 + (t01 - t00) * fj, t10 + (t11 - t10) * fj
+        return (low + (high - low) * fi) * load
 
 
 def cached_tyre_limits(tyre, pressure_pa: float | None, max_load_n: float) -> TyreLimits:

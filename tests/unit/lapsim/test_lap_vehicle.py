@@ -81,7 +81,7 @@ def test_suspension_summary_agrees_with_the_kinematics(vehicle):
                                                        abs=1e-9)  # fmt: skip
         # small-roll camber of the outer (right) wheel in a left turn
         roll = np.radians(0.1)
-        change = mine.camber_rad("right", 0.0, roll) - mine.static_camber_rad
+        change = mine.cambers_rad(0.0, roll)[1] - mine.static_camber_rad
         assert np.degrees(change) / 0.1 == pytest.approx(
             metrics["roll_camber_deg_per_deg"], rel=0.02
         )
