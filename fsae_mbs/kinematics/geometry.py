@@ -32,6 +32,7 @@ from fsae_mbs.kinematics.solver import (
     UprightModel,
     UprightPose,
     design_pose,
+    residual_and_jacobian,
     solve_upright,
 )
 
@@ -189,10 +190,9 @@ def _upright(raw, lengths, sign, shim, dl) -> UprightModel:
     )
 
 
-def _assemble(raw, lengths, sign, shim, dl, guess=None):
-    """Camber and toe, rad, and the pose of the upright with this shim and tie-rod change
+def _assemble(model: UprightModel, sign: float, guess=None):
+    """Camber and toe, rad, and the pose of the upright ``model`` at its design height
     (Newton from ``guess``, a nearby pose, or from design)."""
-    model = _upright(raw, lengths, sign, shim, dl)
     drive = Drive("height", height=np.array([model.wheel_center[2]]))
     start = design_pose(model, 1) if guess is None else UprightPose(guess.p.copy(), guess.R.copy())
     pose = solve_upright(model, drive, np.zeros(1), guess=start)
@@ -200,24 +200,51 @@ def _assemble(raw, lengths, sign, shim, dl, guess=None):
     return np.array([float(camber), float(toe)]), pose
 
 
+def _alignment_jacobian(model: UprightModel, pose: UprightPose, sign: float, angles):
+    """d(camber, toe)/d(shim, tie-rod change), rad/m, at an assembled pose.
+
+    Implicit differentiation of the upright's equations ``F(q; shim, dl) = 0``:
+    ``dq = -J^-1 dF/d(shim, dl)``. The shim moves both upper-arm ends (links 2 and 3)
+    along the upright's own y by ``sign``; the tie-rod change lengthens link 4 (row
+    ``(|d|^2 - L^2) / (2 L)``, so ``d row / d L = -(|d|^2 + L^2) / (2 L^2)``). The
+    rotation part ``dw`` turns the spin axis by ``dw x spin``, and the angles follow
+    from it by a difference of their closed form (``angles``: camber and toe at
+    ``pose``).
+    """
+    inner = model.inner[None]
+    drive = Drive("height", height=pose.p[:, 2])
+    _, jac = residual_and_jacobian(model, pose, inner, drive)
+    rotation = pose.R[0]
+    d = pose.p[0] + model.local @ rotation.T - model.inner  # (5, 3) link vectors
+    lengths = model.lengths
+    along_upright_y = rotation @ np.array([0.0, sign, 0.0])
+    d_equations = np.zeros((6, 2))
+    d_equations[2:4, 0] = d[2:4] @ along_upright_y / lengths[2:4]
+    d_equations[4, 1] = -(d[4] @ d[4] + lengths[4] ** 2) / (2.0 * lengths[4] ** 2)
+    dq = -np.linalg.solve(jac[0], d_equations)  # (6, 2): dp, dw per parameter
+    spin = rotation @ model.spin_axis
+    h = 1e-7
+    out = np.empty((2, 2))
+    for k in range(2):
+        turned = spin + h * np.cross(dq[3:, k], spin)
+        out[:, k] = (np.array(camber_and_toe(turned / np.linalg.norm(turned), sign)).ravel()
+                     - angles) / h  # fmt: skip
+    return out
+
+
 def _align(raw, lengths, sign, camber_target, toe_target):
-    """Shim and tie-rod change that give the set-up's camber and toe (2x2 Newton; each
-    assembly starts from the last pose)."""
+    """Shim and tie-rod change that give the set-up's camber and toe (2x2 Newton with the
+    implicit Jacobian; each assembly starts from the last pose)."""
     target = np.array([camber_target, toe_target])
     x = np.zeros(2)
-    step = 1e-6
     pose = None
     for _ in range(12):
-        value, pose = _assemble(raw, lengths, sign, *x, guess=pose)
+        model = _upright(raw, lengths, sign, *x)
+        value, pose = _assemble(model, sign, guess=pose)
         error = value - target
         if np.max(np.abs(error)) < ALIGNMENT_TOLERANCE_RAD:
             return float(x[0]), float(x[1]), pose
-        jac = np.empty((2, 2))
-        for k in range(2):
-            dx = np.zeros(2)
-            dx[k] = step
-            jac[:, k] = (_assemble(raw, lengths, sign, *(x + dx), guess=pose)[0] - value) / step
-        x = x - np.linalg.solve(jac, error)
+        x = x - np.linalg.solve(_alignment_jacobian(model, pose, sign, value), error)
     raise AssemblyError(
         f"static alignment not reached: camber {np.degrees(camber_target):.3f} deg, "
         f"toe {np.degrees(toe_target):.3f} deg (shim {x[0] * 1e3:.2f} mm, tie-rod change "

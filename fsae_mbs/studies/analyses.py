@@ -11,6 +11,7 @@ only place that calls into them, and every call returns an
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import importlib
 import importlib.util
@@ -209,9 +210,8 @@ def _events(spec: AnalysisSpec, vehicle) -> Outcome:
 
 def _lap(spec: AnalysisSpec, vehicle) -> Outcome:
     from fsae_mbs.lapsim import run_lap
-    from fsae_mbs.track import load_track
 
-    return run_lap(vehicle, load_track(spec.track, step_m=spec.step_m))
+    return run_lap(vehicle, _track(spec))
 
 
 def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
@@ -219,12 +219,25 @@ def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
 
     require_extra("casadi", "ocp")
     from fsae_mbs.ocp import OcpSettings, run_ocp
-    from fsae_mbs.track import load_track
 
     settings = OcpSettings(
         step_m=spec.step_m, scheme=spec.scheme, max_iterations=spec.max_iterations
     )
-    return run_ocp(vehicle, load_track(spec.track, step_m=spec.step_m), settings=settings)
+    return run_ocp(vehicle, _track(spec), settings=settings)
+
+
+def _track(spec: AnalysisSpec):
+    """The analysis's track, read once per process while its file is unchanged (a
+    :class:`~fsae_mbs.track.Track` is frozen and read-only, so cases may share it)."""
+    stat = Path(spec.track).stat()
+    return _read_track(str(spec.track), spec.step_m, (stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=8)
+def _read_track(path: str, step_m, stamp):
+    from fsae_mbs.track import load_track
+
+    return load_track(path, step_m=step_m)
 
 
 def _function(spec: AnalysisSpec, vehicle) -> Outcome:
