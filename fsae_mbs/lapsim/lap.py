@@ -375,8 +375,12 @@ class _Passes:
             out[: first + 1] = prefix[: first + 1]
             v = out[first]
         gear, cut, v_shift = gear_at(v), 0.0, 0.0
+        a_next = None  # the limit at point i and speed v, where the last step found it
         for i in range(first, n - 1):
-            a1 = coast(v) if cut > 0.0 else accel(i, v)
+            if cut > 0.0:
+                a1 = coast(v)
+            else:
+                a1 = accel(i, v) if a_next is None else a_next
             step = ds[i]
             w = v * v + 2.0 * a1 * step
             predicted = sqrt(w) if w > 0.0 else 0.0
@@ -390,9 +394,10 @@ class _Passes:
             if capped:
                 new = v_limit[i + 1]
             if cut <= 0.0:
-                new = within(accel, i + 1, v, a1, new, step)
+                new, a_next = within(accel, i + 1, v, a1, new, accel(i + 1, new), step)
                 capped = capped and new >= v_limit[i + 1]
-            if cut > 0.0:
+            else:
+                a_next = None
                 cut -= 2.0 * step / (v + new) if v + new > 0.0 else cut
             new_gear = gear_at(new)
             if new_gear > gear:
@@ -405,8 +410,9 @@ class _Passes:
         return np.array(out)
 
     @staticmethod
-    def _within_limits(limit, end, v, a_start, new, step, iterations=50):
-        """The step's end speed, lowered where its acceleration exceeds both ends' limits.
+    def _within_limits(limit, end, v, a_start, new, a_new, step, iterations=50):
+        """The step's end speed, lowered where its acceleration exceeds both ends' limits,
+        and the limit there (the next step's start limit).
 
         The predictor-corrector takes the end limit at the predicted speed; where the
         speed reached differs (above all where it is capped at a rising cornering limit,
@@ -425,29 +431,29 @@ class _Passes:
             Point at the step's end (in the pass's direction).
         v, a_start : float
             Speed and limit at the step's start, m/s and m/s^2.
-        new : float
-            End speed from the predictor-corrector (capped), m/s.
+        new, a_new : float
+            End speed from the predictor-corrector (capped), m/s, and the limit there,
+            m/s^2.
         step : float
             Step length, m.
         """
         rate = (new * new - v * v) / (2.0 * step)
-        if rate <= a_start or rate <= limit(end, new):
-            return new
+        if rate <= a_start or rate <= a_new:
+            return new, a_new
 
         def slack(u):  # >= 0 where u is within the trapezoidal step
             return v * v + (a_start + limit(end, u)) * step - u * u
 
-        w = v * v + 2.0 * min(a_start, limit(end, new)) * step
+        w = v * v + 2.0 * min(a_start, a_new) * step
         low, high = math.sqrt(w) if w > 0.0 else 0.0, new
-        if slack(low) < 0.0:
-            return low  # the limits rise with speed here: the smaller end limit holds
-        for _ in range(iterations):
-            middle = 0.5 * (low + high)
-            if slack(middle) >= 0.0:
-                low = middle
-            else:
-                high = middle
-        return low
+        if slack(low) >= 0.0:  # else the limits rise with speed: the smaller end limit holds
+            for _ in range(iterations):
+                middle = 0.5 * (low + high)
+                if slack(middle) >= 0.0:
+                    low = middle
+                else:
+                    high = middle
+        return low, limit(end, low)
 
     def backward(self, v_end: float) -> np.ndarray:
         """Braking-limited speeds, integrated from the end towards the start."""
@@ -456,15 +462,15 @@ class _Passes:
         within, sqrt = self._within_limits, math.sqrt
         out = [0.0] * n
         out[-1] = v = v_end
+        d1 = brake(n - 1, v)
         for i in range(n - 2, -1, -1):
-            d1 = brake(i + 1, v)
             step = ds[i]
             predicted = sqrt(v * v + 2.0 * d1 * step)
             d2 = brake(i, predicted)
             new = sqrt(v * v + (d1 + d2) * step)
             if new > v_limit[i]:
                 new = v_limit[i]
-            new = within(brake, i, v, d1, new, step)
+            new, d1 = within(brake, i, v, d1, new, brake(i, new), step)
             out[i] = v = new
         return np.array(out)
 
