@@ -11,7 +11,8 @@ passes, channels) under 0.15 s; 1000 set-ups on a 1 km track under 90 s on 2 wor
 ``--against OLD_TREE`` (``git archive <commit> | tar -x -C OLD_TREE``) times the new
 set-up laps of the old code too, alternating old and new in fresh processes; medians of
 ``--repeats``, wall and CPU time (the machine may be shared). ``--study N`` runs an N-case
-study of a 1 km track on 2 local workers and projects 1000 cases from its wall time.
+study of a 1 km track on 2 local workers and projects 1000 cases from its wall time (the
+pool's start counted in, so a small N overstates it; ``--study 1000`` is the target itself).
 """
 
 from __future__ import annotations
@@ -177,7 +178,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--against", type=Path, help="tree of the old code to compare with")
     parser.add_argument("--repeats", type=int, default=7)
-    parser.add_argument("--study", type=int, default=40, metavar="N", help="cases (0: none)")
+    parser.add_argument("--study", type=int, default=200, metavar="N", help="cases (0: none)")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
