@@ -243,9 +243,7 @@ class _SpeedTerms:
         self.resistance_n = car.resistance_n(v)
         self.drive_n = car.drive.force_n(v)
         self.front_wheels_kg, self.driven_kg = car.drive.rotating_masses_kg(v)
-        self.grip_bound = (
-            1.001 * mu_max * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
-        )
+        self.grip_bound = 1.001 * mu_max * (car.gravity + car.aero.downforce_n(v) / car.mass_kg)
 
     def take(self, index) -> _SpeedTerms:
         """The terms at ``index`` of the flattened speeds."""

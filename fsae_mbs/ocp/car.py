@@ -162,7 +162,7 @@ class DoubleTrackCar:
     axle_geometry: dict | None = field(default=None, repr=False)
 
     @classmethod
-    def from_vehicle(cls, vehicle, tyre, geometry: bool = False) -> DoubleTrackCar:
+    def from_vehicle(cls, vehicle, tyre, geometry: bool = True) -> DoubleTrackCar:
         """The numbers of an FSAE :class:`~fsae_mbs.vehicle.Vehicle` and its PAC2002 tyre
         (``tyre.width``, ``QSY1``): hardpoints give the wheel radius and the steer limit,
         the powertrain the drive tables; with ``geometry`` the roll centres and camber
@@ -395,7 +395,7 @@ class CarModel:
 
 
 def car_from_vehicle(
-    vehicle, road_friction=None, metamodels=None, aero_map=None, geometry: bool = False
+    vehicle, road_friction=None, metamodels=None, aero_map=None, geometry: bool = True
 ) -> CarModel:
     """The :class:`CarModel` of an FSAE :class:`~fsae_mbs.vehicle.Vehicle` at its set-up.
 
@@ -411,10 +411,11 @@ def car_from_vehicle(
         Default ``<vehicle dir>/aero_map.toml``.
     geometry : bool
         Camber with roll and travel and the roll-centre (geometric) load transfer, as in
-        the quasi-static lap; default False (static camber, all transfer elastic): on the
-        FSG centreline the terms moved the OCP lap away from the quasi-static one
-        (docs/validation.md, Layer agreement), so they stay an option until that is
-        understood.
+        the quasi-static lap (default); False keeps the static camber and sends all the
+        transfer through the springs. The camber-sensitive tyre makes the difference:
+        cornering, the outer wheels lean 2.5-3 deg out and lose about 5 % of their peak,
+        so without it the OCP car corners on grip the quasi-static car has not (FSG
+        centreline, 2 m: 4.3 % apart without, 3.3 % with; docs/validation.md).
     """
     from fsae_mbs.ocp.aero import load_aero_map
 
