@@ -6,8 +6,9 @@ braking limits are stored as positive decelerations. SI units.
 At every speed of a grid the envelope holds:
 
 - the cornering limit ``ay_max(v)`` for left and for right turns: the largest lateral
-  acceleration both axles can hold in steady state (each axle's lateral force is
-  ``m ay`` times its static weight share, the yaw-moment balance), while the driven rear
+  acceleration both axles can hold in steady state (the yaw-moment balance: each axle's
+  lateral force is ``m ay`` times its static weight share, moved between the axles by the
+  yaw moment of the rear drive split, :func:`rear_drive_split`), while the driven rear
   tyres also carry the drag and rolling resistance;
 - on a grid of lateral use ``ay = sin(theta) ay_max(v)``, the largest forward
   acceleration (traction through the differential, engine power, every tyre's friction
@@ -280,21 +281,22 @@ class _Limits:
         brake = self.peaks.braking_n(weights) if braking else None
         return lateral, drive, brake
 
-    def lateral_use(self, lateral, ay):
-        """Each axle's lateral force over its capacity, shape (2, ...)."""
-        car = self.car
-        need = car.mass_kg * np.abs(ay)
-        need_front = need * car.front_weight_fraction
-        need_rear = need - need_front
-        use_front = need_front / np.maximum(lateral[0] + lateral[1], 1e-9)
-        use_rear = need_rear / np.maximum(lateral[2] + lateral[3], 1e-9)
+    def lateral_use(self, lateral, ay, yaw_moment_nm=0.0):
+        """Each axle's lateral force over its capacity, shape (2, ...), with the yaw
+        moment of the longitudinal forces (ISO, N m) balanced by the axles."""
+        front, rear = axle_lateral_forces(self.car, ay, yaw_moment_nm)
+        use_front = np.abs(front) / np.maximum(lateral[0] + lateral[1], 1e-9)
+        use_rear = np.abs(rear) / np.maximum(lateral[2] + lateral[3], 1e-9)
         return np.array([use_front, use_rear])
 
     # -- feasibility ----------------------------------------------------------------------
-    def drive_capacity(self, lateral, traction, ay):
+    def drive_capacity(self, lateral, traction, ay, drive_n):
         """Largest total drive force the rear tyres can give (through the differential),
-        and each axle's lateral use."""
-        use = self.lateral_use(lateral, ay)
+        and each axle's lateral use while they give ``drive_n``."""
+        _, _, moment = rear_drive_split(
+            self.car, np.maximum(drive_n, 0.0), traction[2], traction[3]
+        )
+        use = self.lateral_use(lateral, ay, moment)
         spare = np.sqrt(np.clip(1.0 - use[1] ** 2, 0.0, 1.0))
         left, right = traction[2] * spare, traction[3] * spare
         return self._differential(left, right), use
@@ -321,7 +323,7 @@ class _Limits:
         """
         car = self.car
         tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
-        capacity, use = self.drive_capacity(caps[0], caps[1], ay)
+        capacity, use = self.drive_capacity(caps[0], caps[1], ay, tyre_force)
         margin = (capacity + FEASIBILITY_MARGIN - tyre_force) / car.weight_n
         lateral = 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1])
         return np.maximum(np.minimum(margin, lateral), -1.0)
@@ -420,6 +422,57 @@ class _Limits:
         return tuple(
             {side: table[s] for s, side in enumerate(sides)} for table in (accel, traction, brake)
         )
+
+
+def rear_drive_split(car: QuasiStaticCar, drive_n, peak_left_n, peak_right_n):
+    """The rear wheels' drive forces and their yaw moment.
+
+    The differential shares the drive in proportion to the two tyres' traction peaks (so
+    that both reach their limit together), as far as it can: an open differential
+    equally, a limited-slip one by at most its bias ratio, a spool wholly. These are the
+    splits its capacity in the envelope assumes.
+
+    Parameters
+    ----------
+    car : QuasiStaticCar
+    drive_n : array_like
+        Total drive force of the rear axle, N (>= 0).
+    peak_left_n, peak_right_n : array_like
+        The rear tyres' traction peaks, N.
+
+    Returns
+    -------
+    left_n, right_n, yaw_moment_nm : ndarray
+        The two drive forces, N, and their yaw moment about the centre of mass,
+        ``t_r / 2 (F_right - F_left)``, N m (ISO 8855: positive turns the car left; in a
+        turn, the more loaded outer wheel pushing harder yaws the car into it).
+    """
+    drive = np.asarray(drive_n, float)
+    left_peak, right_peak = np.broadcast_arrays(np.asarray(peak_left_n, float), peak_right_n)
+    high, low = np.maximum(left_peak, right_peak), np.minimum(left_peak, right_peak)
+    ratio = high / np.maximum(low, 1e-9)  # >= 1: the same numbers for a mirrored state
+    if car.differential == "open":
+        ratio = np.ones_like(ratio)
+    elif car.differential != "spool":
+        ratio = np.minimum(ratio, car.differential_bias_ratio)
+    smaller = drive / (1.0 + ratio)
+    larger = drive - smaller
+    right_larger = right_peak > left_peak
+    left, right = np.where(right_larger, smaller, larger), np.where(right_larger, larger, smaller)
+    return left, right, 0.5 * car.suspension.rear.track_m * (right - left)
+
+
+def axle_lateral_forces(car: QuasiStaticCar, ay, yaw_moment_nm=0.0):
+    """Front and rear axle lateral forces in steady state, N (ISO 8855, + left).
+
+    Together they give ``m ay``; about the centre of mass they balance the yaw moment of
+    the longitudinal forces: ``F_front = (m ay b - M) / L``, ``F_rear = (m ay a + M) / L``
+    (``a``, ``b``: centre of mass to the front and rear axle, ``L`` the wheelbase).
+    """
+    car_length = car.wheelbase_m
+    total = car.mass_kg * np.asarray(ay, float)
+    front = total * car.front_weight_fraction - np.asarray(yaw_moment_nm) / car_length
+    return front, total - front
 
 
 def _largest_feasible(low, high, margin, at_low=None, at_high=None):

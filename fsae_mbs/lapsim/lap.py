@@ -23,7 +23,12 @@ import numpy as np
 
 from fsae_mbs.errors import InputError, SimulationError
 from fsae_mbs.lapsim.car import QuasiStaticCar
-from fsae_mbs.lapsim.envelope import GGVEnvelope, build_envelope
+from fsae_mbs.lapsim.envelope import (
+    GGVEnvelope,
+    axle_lateral_forces,
+    build_envelope,
+    rear_drive_split,
+)
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.track import Track
 from fsae_mbs.units import KPH, RPM, G
@@ -578,29 +583,29 @@ def _channels(envelope, track, speed, ax, ay, v_limit) -> dict:
 
 
 def _tyre_forces(envelope, car, speed, ax, ay, state):
-    """Each tyre's longitudinal and lateral force (tyre axes, no steer), shape (4, n)."""
+    """Each tyre's longitudinal and lateral force (tyre axes, no steer), shape (4, n): the
+    envelope's split (the drive by :func:`rear_drive_split`, the braking equally on each
+    axle, the lateral force of each axle by :func:`axle_lateral_forces` and shared by its
+    tyres' peaks)."""
+    fz, gamma = state["fz_n"], state["inclination_rad"]
+    limits = [envelope.tyre_limits[corner] for corner in CORNERS]
     lateral = np.array(
-        [
-            envelope.tyre_limits[corner].lateral_peak_n(
-                state["fz_n"][i], state["inclination_rad"][i], ay >= 0.0
-            )
-            for i, corner in enumerate(CORNERS)
-        ]
+        [lim.lateral_peak_n(fz[i], gamma[i], ay >= 0.0) for i, lim in enumerate(limits)]
     )
-    need = car.mass_kg * ay
-    share = np.array([car.front_weight_fraction, 1.0 - car.front_weight_fraction])
-    fy = np.empty_like(lateral)
-    for axle in (0, 1):
-        pair = lateral[2 * axle : 2 * axle + 2]
-        total = np.maximum(pair.sum(axis=0), 1e-9)
-        fy[2 * axle : 2 * axle + 2] = need * share[axle] * pair / total
     longitudinal = car.mass_kg * ax + car.resistance_n(speed)
-    fx = np.zeros_like(lateral)
     drive = np.maximum(longitudinal, 0.0)
     braking = np.minimum(longitudinal, 0.0)
+    peaks = [limits[i].traction_peak_n(fz[i], gamma[i]) for i in (2, 3)]
+    left, right, moment = rear_drive_split(car, drive, *peaks)
     beta = car.brake_balance_front
+    fx = np.zeros_like(lateral)
     fx[0] = fx[1] = 0.5 * beta * braking
-    fx[2] = fx[3] = 0.5 * (drive + (1.0 - beta) * braking)
+    fx[2] = left + 0.5 * (1.0 - beta) * braking
+    fx[3] = right + 0.5 * (1.0 - beta) * braking
+    fy = np.empty_like(lateral)
+    for axle, need in enumerate(axle_lateral_forces(car, ay, moment)):
+        pair = lateral[2 * axle : 2 * axle + 2]
+        fy[2 * axle : 2 * axle + 2] = need * pair / np.maximum(pair.sum(axis=0), 1e-9)
     return fx, fy
 
 

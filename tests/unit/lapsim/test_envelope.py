@@ -43,25 +43,33 @@ def peak_fy(tyre, fz, gamma, pressure, positive=True):
 
 
 def test_cornering_limit_saturates_an_axle(envelope, tyre):
-    """At ay_max(v) (ax = 0) one axle's lateral force m ay (static share) equals what its two
-    tyres can give: their lateral peaks, at the rear reduced on the friction ellipse by the
-    drive force that holds the speed (drag and rolling resistance, half per tyre). Peaks from
-    direct sweeps at the model's loads and inclinations; to 0.5 % (the table is least exact
-    for the light inner tyre, where the tyre's friction kinks at FZMIN)."""
+    """At ay_max(v) (ax = 0) one axle's lateral force equals what its two tyres can give:
+    their lateral peaks, at the rear reduced on the friction ellipse by the drive force
+    that holds the speed (drag and rolling resistance). The limited-slip differential
+    splits that drive in proportion to the rear tyres' traction peaks, by at most its bias
+    ratio, and the split's yaw moment ``t_r / 2 (F_right - F_left)`` moves lateral force
+    from the front to the rear: ``F_front = (m ay b - M) / L``. Peaks from direct sweeps at
+    the model's loads and inclinations; to 0.5 % (the table is least exact for the light
+    inner tyre, where the tyre's friction kinks at FZMIN)."""
     car = envelope.car
+    bias = car.differential_bias_ratio
     for v in (5.0, 20.0):
         ay = float(envelope.ay_max(v))
         state = car.corner_states(v, 0.0, ay)
         fz, gamma = state["fz_n"], state["inclination_rad"]
         pressure = car.tyre_pressure_pa["front"]
         lateral = [peak_fy(tyre, fz[i], gamma[i], pressure) for i in range(4)]
-        drive = 0.5 * float(car.resistance_n(v))
-        for i in (2, 3):
-            fx_peak = tyre.evaluate(
-                fz=fz[i], kappa=KAPPA, gamma=gamma[i], pressure=pressure
-            ).fx.max()
-            lateral[i] *= np.sqrt(1.0 - (drive / fx_peak) ** 2)
-        need_front = car.mass_kg * ay * car.front_weight_fraction
+        fx_peak = {
+            i: tyre.evaluate(fz=fz[i], kappa=KAPPA, gamma=gamma[i], pressure=pressure).fx.max()
+            for i in (2, 3)
+        }
+        drive = float(car.resistance_n(v))
+        ratio = min(max(fx_peak[3] / fx_peak[2], 1.0 / bias), bias)  # right / left
+        left, right = drive / (1.0 + ratio), drive * ratio / (1.0 + ratio)
+        moment = 0.5 * car.suspension.rear.track_m * (right - left)
+        for i, force in ((2, left), (3, right)):
+            lateral[i] *= np.sqrt(1.0 - (force / fx_peak[i]) ** 2)
+        need_front = car.mass_kg * ay * car.front_weight_fraction - moment / car.wheelbase_m
         need_rear = car.mass_kg * ay - need_front
         use = [need_front / (lateral[0] + lateral[1]), need_rear / (lateral[2] + lateral[3])]
         assert max(use) == pytest.approx(1.0, abs=5e-3)
@@ -136,3 +144,46 @@ def test_boundary_search_brackets_the_boundary():
 
     found = _largest_feasible(np.zeros(5), np.full(5, 4.0), margin)
     assert np.all(found <= boundary) and np.all(found >= boundary - TOLERANCE)
+
+
+def test_rear_drive_split_follows_the_differential(envelope):
+    """The drive shares in proportion to the rear tyres' traction peaks within what the
+    differential can do (an open one: equally; a limited-slip one: at most its bias ratio,
+    the definition of that ratio; a spool: wholly), and the split's yaw moment is
+    ``t_r / 2 (F_right - F_left)``."""
+    import dataclasses
+
+    from fsae_mbs.lapsim.envelope import rear_drive_split
+
+    car = envelope.car
+    half_track = 0.5 * car.suspension.rear.track_m
+    bias = car.differential_bias_ratio
+    cases = {"open": 1.0, "limited_slip": bias, "spool": 3.0}  # right / left, peaks 1500 / 500 N
+    for law, ratio in cases.items():
+        left, right, moment = rear_drive_split(
+            dataclasses.replace(car, differential=law), 1000.0, 500.0, 1500.0
+        )
+        assert left + right == pytest.approx(1000.0, rel=1e-12)
+        assert right / left == pytest.approx(ratio, rel=1e-12)
+        assert moment == pytest.approx(half_track * (right - left), rel=1e-12)
+
+
+def test_lap_channels_hold_the_yaw_balance(vehicle):
+    """At every point of a lap the channels' tyre forces give m ay and no yaw moment about
+    the centre of mass (steady state): ``a Fy_front - b Fy_rear + t_r / 2 (Fx_rr - Fx_rl)
+    = 0``, with the drive split of the differential; to 1e-6 N m."""
+    from fsae_mbs.lapsim.channels import lap_channels
+    from fsae_mbs.lapsim.lap import simulate_lap
+    from fsae_mbs.track import load_track
+
+    result = simulate_lap(vehicle, load_track(REPO / "tracks" / "fsae_autocross.csv"))
+    channels = lap_channels(result)
+    car = result.envelope.car
+    fy = {code: channels[f"fy_{code}_n"] for code in ("fl", "fr", "rl", "rr")}
+    fx = {code: channels[f"fx_{code}_n"] for code in ("rl", "rr")}
+    front, rear = fy["fl"] + fy["fr"], fy["rl"] + fy["rr"]
+    np.testing.assert_allclose(front + rear, car.mass_kg * result.ay_m_per_s2, atol=1e-6)
+    moment = car.cg_to_front_m * front - car.cg_to_rear_m * rear
+    moment += 0.5 * car.suspension.rear.track_m * (fx["rr"] - fx["rl"])
+    np.testing.assert_allclose(moment, 0.0, atol=1e-6)
+    assert np.abs(fx["rr"] - fx["rl"]).max() > 100.0  # the split does yaw the car here
