@@ -415,7 +415,7 @@ def car_from_vehicle(
         transfer through the springs. The camber-sensitive tyre makes the difference:
         cornering, the outer wheels lean 2.5-3 deg out and lose about 5 % of their peak,
         so without it the OCP car corners on grip the quasi-static car has not (FSG
-        centreline, 2 m: 4.3 % apart without, 3.3 % with; docs/validation.md).
+        centreline, 2 m: 3.6 % apart without, 2.5 % with; docs/validation.md).
     """
     from fsae_mbs.ocp.aero import load_aero_map
 

@@ -3,12 +3,12 @@
 The OCP car held on the centreline (``OcpSettings(centreline=True)``) drives the path of
 the quasi-static lap; with one physics in both (camber with roll and travel and the
 roll-centre load transfer of the quasi-static car's suspension summary, ocp/car.py
-``axle_geometry``, on by default) the two laps should agree within 2 % on FSG. Measured
-(road 0.75, 2 m grid): 20.146 s OCP against 20.803 s quasi-static, 3.3 % (4.3 % on the
-static camber): the rest is in the moderate bends, where the OCP car brakes lightly to
-use the lean of its g-g diagram and yaws on its rear drive split (docs/validation.md,
-Layer agreement), so the 2 % target is an expected failure, strict so that it reports
-when met.
+``axle_geometry``, on by default; the yaw moment of the rear drive split in both) the two
+laps should agree within 2 % on FSG. Measured (road 0.75, 2 m grid): 20.146 s OCP
+against 20.647 s quasi-static, 2.5 % (1.0-2.0 % on the 1 m grid): the rest is in the
+moderate bends, where the OCP car brakes lightly to use the lean of its g-g diagram
+(docs/validation.md, Layer agreement), so the 2 % target is an expected failure, strict
+so that it reports when met.
 """
 
 from __future__ import annotations
@@ -57,7 +57,7 @@ def test_centreline_ocp_is_not_slower_than_the_quasi_static_lap(centreline_laps)
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured 3.3 % on FSG (docs/validation.md)")
+@pytest.mark.xfail(strict=True, reason="measured 2.5 % on FSG at 2 m (docs/validation.md)")
 def test_centreline_ocp_within_two_percent_of_quasi_static(centreline_laps):
     quasi_static, result = centreline_laps
     assert result.lap_time_s == pytest.approx(quasi_static, rel=0.02)
