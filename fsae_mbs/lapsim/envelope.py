@@ -469,9 +469,8 @@ def axle_lateral_forces(car: QuasiStaticCar, ay, yaw_moment_nm=0.0):
     the longitudinal forces: ``F_front = (m ay b - M) / L``, ``F_rear = (m ay a + M) / L``
     (``a``, ``b``: centre of mass to the front and rear axle, ``L`` the wheelbase).
     """
-    car_length = car.wheelbase_m
     total = car.mass_kg * np.asarray(ay, float)
-    front = total * car.front_weight_fraction - np.asarray(yaw_moment_nm) / car_length
+    front = total * car.front_weight_fraction - np.asarray(yaw_moment_nm) / car.wheelbase_m
     return front, total - front
 
 
