@@ -161,10 +161,11 @@ def roll_rates(vehicle, axle: str, corners=None, sweep=None) -> dict[str, float]
     """
     h = ROLL_STEP_RAD
     if sweep is None:
-        sweep = sweep_roll(vehicle, axle, np.array([-h, h]), corners)
-    elif not np.allclose(sweep["roll_deg"][-2:], np.array([-h, h]) * DEG, rtol=0, atol=1e-12):
+        roll = sweep_roll(vehicle, axle, np.array([-h, h]), corners)
+    elif np.allclose(sweep["roll_deg"][-2:], np.array([-h, h]) * DEG, rtol=0, atol=1e-12):
+        roll = sweep
+    else:
         raise ValueError("the sweep's last two roll angles must be -/+ ROLL_STEP_RAD")
-    roll = sweep
 
     def rate(values) -> float:
         return float((values[-1] - values[-2]) / (2.0 * h))
