@@ -11,7 +11,10 @@ automatic differentiation of one small SX function (the model at one point) and
 evaluates with ``Function.map`` over the grid. The assembly maps are constant sparse
 matrices found once here: ``nonzeros = T @ per_point_nonzeros + c``. This gives the same
 exact derivatives as letting CasADi differentiate the whole (expanded) NLP graph, at a
-small fraction of the set-up time (tested against it in the unit tests).
+small fraction of the set-up time (tested against it in the unit tests). The objective's
+gradient comes from ``dt/ds``'s own per-point gradient (55 operations for the FSAE car,
+against 4654 for the point Jacobian). The per-point functions can be compiled to C
+(:mod:`~fsae_mbs.ocp.compiled`): four to eight times faster evaluations.
 
 Decision vector ``w = [vec(Xs), vec(Us), P]`` (column-major: point by point), constraints
 ``g = [vec(defects), vec(equalities), vec(inequalities)]``, objective
@@ -26,6 +29,8 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 import scipy.sparse as sp
+
+from fsae_mbs.ocp.compiled import compiled
 
 
 @dataclass(frozen=True)
@@ -128,6 +133,14 @@ class AssembledDerivatives:
         ``Q`` of the quadratic penalty ``w' Q w / 2``.
     curvature : ndarray (m,)
         Track curvature at every point, 1/m.
+    compile_to_c : bool
+        Compile the per-point functions to C (:mod:`~fsae_mbs.ocp.compiled`).
+
+    Attributes
+    ----------
+    point, point_time : casadi.Function
+        The model at one point, and its ``dt/ds`` alone (the objective needs only that,
+        a small part of the point), compiled when asked.
     """
 
     def __init__(
@@ -141,6 +154,7 @@ class AssembledDerivatives:
         weights,
         penalty,
         curvature,
+        compile_to_c: bool = False,
     ):
         self.layout, self.n_eq, self.n_in = layout, n_eq, n_in
         self.a, self.b = sp.csc_matrix(defect_a), sp.csc_matrix(defect_b)
@@ -151,16 +165,32 @@ class AssembledDerivatives:
         xs, us, ps, kappa = (
             ca.SX.sym(n, k) for n, k in (("xs", nx), ("us", nu), ("ps", np_), ("kappa", 1))
         )
-        zp = ca.vertcat(xs, us, ps)
-        out = point(xs, us, ps, kappa)
+        zp, inputs = ca.vertcat(xs, us, ps), [xs, us, ps, kappa]
+        out = point(*inputs)
         self.n_out = out.numel()
         jac_nz, self.jac_rows, self.jac_cols = _local_nonzeros(ca.jacobian(out, zp))
-        self.point_jacobian = ca.Function("point_jac", [xs, us, ps, kappa], [jac_nz])
+        time_nz, _, self.time_cols = _local_nonzeros(ca.jacobian(out[nx], zp))
         multipliers = ca.SX.sym("mult", self.n_out)
         hess = ca.hessian(ca.dot(multipliers, out), zp)[0]
         hess_nz, self.hess_rows, self.hess_cols = _local_nonzeros(hess)
-        self.point_hessian = ca.Function("point_hess", [xs, us, ps, kappa, multipliers], [hess_nz])
+        functions = [
+            ca.Function("ocp_point", inputs, [out]),
+            ca.Function("ocp_point_time", inputs, [out[nx]]),
+            ca.Function("ocp_point_time_grad", inputs, [time_nz]),
+            ca.Function("ocp_point_jac", inputs, [jac_nz]),
+            ca.Function("ocp_point_hess", [*inputs, multipliers], [hess_nz]),
+        ]
+        if compile_to_c:
+            functions = compiled(functions, prefix="fsae_mbs_ocp")
+        (
+            self.point,
+            self.point_time,
+            self.point_time_gradient,
+            self.point_jacobian,
+            self.point_hessian,
+        ) = functions
         self._build_jacobian_map()
+        self._build_gradient_map()
         self._build_hessian_map()
 
     # -- assembly maps ------------------------------------------------------------------------
@@ -177,7 +207,6 @@ class AssembledDerivatives:
         cols = lay.columns()
         n_src = nnz * lay.m
         rows, gcols, coefs, srcs = [], [], [], []
-        grad_cols, grad_coefs, grad_srcs = [], [], []
         b = self.b.tocsr()
         for k in range(lay.m):
             src = k * nnz + np.arange(nnz)
@@ -191,10 +220,6 @@ class AssembledDerivatives:
                 gcols.append(target[is_f])
                 coefs.append(np.full(is_f.sum(), -value))
                 srcs.append(src[is_f])
-            is_t = local_out == lay.nx
-            grad_cols.append(target[is_t])
-            grad_coefs.append(np.full(is_t.sum(), self.weights[k]))
-            grad_srcs.append(src[is_t])
             is_eq = (local_out > lay.nx) & (local_out <= lay.nx + self.n_eq)
             rows.append(self.n_defects + k * self.n_eq + local_out[is_eq] - lay.nx - 1)
             gcols.append(target[is_eq])
@@ -231,14 +256,19 @@ class AssembledDerivatives:
             const_cols,
             const_values,
         )
+
+    def _build_gradient_map(self) -> None:
+        """The lap time's gradient: dt/ds's per-point gradients times the weights."""
+        lay, nnz = self.layout, self.time_cols.size
+        targets = lay.columns()[:, self.time_cols]
         self.grad_sparsity, self.grad_t, _ = _affine_map(
-            np.concatenate(grad_cols),
-            np.zeros(sum(c.size for c in grad_cols), int),
-            np.concatenate(grad_coefs),
-            np.concatenate(grad_srcs),
+            targets.ravel(),
+            np.zeros(targets.size, int),
+            np.repeat(self.weights, nnz),
+            np.arange(targets.size),
             lay.n_w,
             1,
-            n_src,
+            nnz * lay.m,
         )
 
     def _build_hessian_map(self) -> None:
@@ -292,7 +322,7 @@ class AssembledDerivatives:
         args = self._point_arguments(w)
         jac_values = ca.vec(self.point_jacobian.map(lay.m)(*args))
         penalty = _dm(self.penalty)
-        grad_nz = _dm(self.grad_t) @ jac_values
+        grad_nz = _dm(self.grad_t) @ ca.vec(self.point_time_gradient.map(lay.m)(*args))
         gradient = ca.densify(ca.MX(self.grad_sparsity, grad_nz) + penalty @ w)  # IPOPT: dense
         jac_nz = _dm(self.jac_t) @ jac_values + ca.DM(self.jac_c)
         jacobian = ca.MX(self.jac_sparsity, jac_nz)

@@ -27,7 +27,10 @@ Choices, as measured on the FSG track (308 m; ``benchmarks/bench_ocp.py``):
 - Derivatives: CasADi's AD of the model at one point, mapped over the grid and
   assembled into the NLP's sparse Jacobian and Lagrangian Hessian by constant maps
   (:mod:`~fsae_mbs.ocp.derivatives`): the same exact derivatives as expanding
-  the whole NLP to SX (tested), built in 0.1 s instead of about 6 s.
+  the whole NLP to SX (tested), built in 0.1 s instead of about 6 s. The per-point
+  functions are compiled to C and cached (:mod:`~fsae_mbs.ocp.compiled`): the function
+  evaluations of a solve on FSG took 47 s of 61 s in CasADi's virtual machine and take
+  2.6 s compiled.
 - Initial guess: the quasi-static lap's speed on the centreline with kinematic steer,
   rigid-body load transfer and slips from the axle forces. (A guess trimmed to steady
   motion at every point was tried and measured worse: it starts IPOPT at the grip limit.)
@@ -194,6 +197,12 @@ class OcpSettings:
         assembled, see :mod:`~fsae_mbs.ocp.derivatives`; fastest), ``"expanded"``
         (CasADi differentiates the NLP expanded to SX: slow to build) or ``"casadi"``
         (CasADi differentiates the MX graph).
+    compile_to_c : bool
+        With ``"assembled"`` derivatives: compile the per-point functions to C with the
+        system's C compiler, kept in a disk cache (:mod:`~fsae_mbs.ocp.compiled`; about
+        6 s the first time for an FSAE car, nothing after). Four to eight times faster
+        function evaluations than CasADi's virtual machine; the same numbers. Without a
+        compiler the solve falls back to the virtual machine with a warning.
     ipopt_options : mapping
         Extra IPOPT options (without the ``ipopt.`` prefix).
     """
@@ -216,6 +225,7 @@ class OcpSettings:
     max_slip_angle_rad: float = 0.25
     print_level: int = 0
     derivatives: str = "assembled"
+    compile_to_c: bool = True
     ipopt_options: Mapping[str, object] = field(default_factory=dict)
 
 
@@ -364,41 +374,17 @@ class MinimumLapTimeProblem:
         grid, settings = self.grid, self.settings
         m = grid.n_points
         nx, nu, npar = len(STATE_NAMES), len(CONTROL_NAMES), len(PARAMETER_NAMES)
+        n_eq, n_in = len(EQUALITY_NAMES), len(INEQUALITY_NAMES)
         layout = Layout(nx, nu, npar, m)
         point = self._point = self._scaled_point_function()
-        w = ca.MX.sym("w", layout.n_w)
-        xs = ca.reshape(w[: nx * m], nx, m)
-        us = ca.reshape(w[nx * m : (nx + nu) * m], nu, m)
-        ps = w[(nx + nu) * m :]
         curvature = self.track.curvature_at(grid.s_m)
-        out = point.map(m)(xs, us, ca.repmat(ps, 1, m), ca.DM(curvature).T)
-        n_eq, n_in = len(EQUALITY_NAMES), len(INEQUALITY_NAMES)
-        f_scaled, dt_ds = out[:nx, :], out[nx, :]
-        defect = xs @ to_casadi(grid.defect_states) - f_scaled @ to_casadi(grid.defect_derivatives)
-        g_eq, g_in = out[nx + 1 : nx + 1 + n_eq, :], out[nx + 1 + n_eq :, :]
         penalty = rate_penalty(
             layout,
             grid.neighbours,
             grid.neighbour_steps_m,
             {0: settings.steer_rate_weight, 1: settings.force_rate_weight},
         )
-        lap_time = dt_ds @ ca.DM(grid.time_weights)
-        regularisation = 0.5 * ca.dot(w, to_casadi(penalty) @ w)
-        objective = lap_time + regularisation
-        g = ca.veccat(defect, g_eq, g_in)
-        self._sizes = (nx, nu, npar, m)
-        self._g_sizes = (defect.numel(), g_eq.numel(), g_in.numel())
-        self._nlp_functions = ca.Function("lap_parts", [w], [lap_time, regularisation])
-        options = {
-            "print_time": False,
-            "ipopt.print_level": settings.print_level,
-            "ipopt.max_iter": settings.max_iterations,
-            "ipopt.max_wall_time": settings.max_wall_time_s,
-            "ipopt.tol": settings.tolerance,
-            "ipopt.linear_solver": settings.linear_solver,
-            "ipopt.sb": "yes",
-            **{f"ipopt.{key}": value for key, value in settings.ipopt_options.items()},
-        }
+        derivatives = None
         if settings.derivatives == "assembled":
             derivatives = AssembledDerivatives(
                 layout,
@@ -410,16 +396,48 @@ class MinimumLapTimeProblem:
                 grid.time_weights,
                 penalty,
                 curvature,
+                compile_to_c=settings.compile_to_c,
             )
-            options.update(derivatives.functions(objective, g, w))
-        elif settings.derivatives == "expanded":
-            options["expand"] = True
-        elif settings.derivatives != "casadi":
+            point = derivatives.point
+        elif settings.derivatives not in ("expanded", "casadi"):
             raise InputError(
                 f"unknown derivatives option {settings.derivatives!r} "
                 "(assembled, expanded, casadi)",
                 key="derivatives",
             )
+        w = ca.MX.sym("w", layout.n_w)
+        xs = ca.reshape(w[: nx * m], nx, m)
+        us = ca.reshape(w[nx * m : (nx + nu) * m], nu, m)
+        args = (xs, us, ca.repmat(w[(nx + nu) * m :], 1, m), ca.DM(curvature).T)
+        out = point.map(m)(*args)
+        defect = xs @ to_casadi(grid.defect_states) - out[:nx, :] @ to_casadi(
+            grid.defect_derivatives
+        )
+        g_eq, g_in = out[nx + 1 : nx + 1 + n_eq, :], out[nx + 1 + n_eq :, :]
+        # the objective needs dt/ds only: a much smaller function than the whole point
+        dt_ds = derivatives.point_time.map(m)(*args) if derivatives else out[nx, :]
+        lap_time = dt_ds @ ca.DM(grid.time_weights)
+        regularisation = 0.5 * ca.dot(w, to_casadi(penalty) @ w)
+        objective = lap_time + regularisation
+        g = ca.veccat(defect, g_eq, g_in)
+        self._sizes = (nx, nu, npar, m)
+        self._g_sizes = (defect.numel(), g_eq.numel(), g_in.numel())
+        self._nlp_functions = ca.Function("lap_parts", [w], [lap_time, regularisation])
+        options = {
+            "print_time": False,
+            "calc_lam_p": False,
+            "ipopt.print_level": settings.print_level,
+            "ipopt.max_iter": settings.max_iterations,
+            "ipopt.max_wall_time": settings.max_wall_time_s,
+            "ipopt.tol": settings.tolerance,
+            "ipopt.linear_solver": settings.linear_solver,
+            "ipopt.sb": "yes",
+            **{f"ipopt.{key}": value for key, value in settings.ipopt_options.items()},
+        }
+        if derivatives:
+            options.update(derivatives.functions(objective, g, w))
+        elif settings.derivatives == "expanded":
+            options["expand"] = True
         self._nlp, self._options = {"x": w, "f": objective, "g": g}, options
         self._solver = ca.nlpsol("ocp", "ipopt", self._nlp, options)
         self._warm_solver = None
@@ -644,6 +662,7 @@ class MinimumLapTimeProblem:
             {"x": y, "f": -speed / 10.0, "g": g},
             {
                 "print_time": False,
+                "calc_lam_p": False,
                 "ipopt.print_level": 0,
                 "ipopt.sb": "yes",
                 "ipopt.tol": 1e-10,
