@@ -15,8 +15,10 @@ from types import SimpleNamespace
 import casadi as ca
 import numpy as np
 
-#: Share of the tyre's peak friction the guess uses (it should start below the limit).
-FRICTION_SHARE = 0.9
+#: Share of the tyre's peak friction the guess uses: it should start inside the limit
+#: (measured on Catalunya's F1 at 500 points: 0.7 and 0.8 converged in 223 and 214 IPOPT
+#: iterations, 0.9 and 1.0 in 433 and 431).
+FRICTION_SHARE = 0.7
 
 
 def tyre_friction(tyre, car, fz_n: float) -> tuple[float, float]:

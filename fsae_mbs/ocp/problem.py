@@ -98,6 +98,13 @@ CENTRELINE_TOLERANCE_M = 0.01
 #: Lateral accelerations (g) of the start points tried by ``steady_state_limit``.
 STEADY_STATE_GUESSES_G = (1.5, 0.8, 2.2)
 
+#: IPOPT options of a solve from an initial guess: the barrier parameter starts at 0.01
+#: instead of IPOPT's 0.1 (measured: Catalunya's F1 at 500 points converged from all four
+#: guesses tried, 0.7-1.0 of the friction, in 214-433 iterations, laps 75.10-75.54 s,
+#: where 0.1 failed twice and found 75.39-76.05 s; on FSG and the autocross track the
+#: FSAE car found equal or faster optima, on the centreline 20.25 s instead of 20.70 s).
+COLD_START_OPTIONS = {"mu_init": 1e-2}
+
 #: IPOPT options of a warm-started solve: keep the given point and multipliers (tiny
 #: bound pushes) and start the barrier parameter near its end value (measured on FSG: a
 #: neighbouring parameter case in 9 iterations instead of 40-48 from cold).
@@ -432,6 +439,7 @@ class MinimumLapTimeProblem:
             "ipopt.tol": settings.tolerance,
             "ipopt.linear_solver": settings.linear_solver,
             "ipopt.sb": "yes",
+            **{f"ipopt.{key}": value for key, value in COLD_START_OPTIONS.items()},
             **{f"ipopt.{key}": value for key, value in settings.ipopt_options.items()},
         }
         if derivatives:
@@ -590,7 +598,8 @@ class MinimumLapTimeProblem:
         if self._warm_solver is None:
             options = dict(self._options)
             for key, value in WARM_START_OPTIONS.items():
-                options.setdefault(f"ipopt.{key}", value)
+                if key not in self.settings.ipopt_options:  # the user's options win
+                    options[f"ipopt.{key}"] = value
             self._warm_solver = ca.nlpsol("ocp_warm", "ipopt", self._nlp, options)
         return self._warm_solver
 

@@ -192,7 +192,9 @@ def test_warm_started_study_needs_fewer_iterations_than_cold_solves(fsg):
     warm = problem.study([{}, case], initial_guess=quasi_static)
     cold = problem.solve(parameters=case, initial_guess=quasi_static)
     assert all(result.success for result in warm) and cold.success
-    assert warm[1].lap_time_s == pytest.approx(cold.lap_time_s, abs=5e-3)  # same optimum
+    # the problem is non-convex: the cold solve may stop in a local optimum (measured 10 ms
+    # slower on this grid); the warm start must not find a worse one
+    assert warm[1].lap_time_s <= cold.lap_time_s + 5e-3
     assert warm[1].iterations < cold.iterations
     assert warm[1].parameters["spring_rate_offset_front_n_per_m"] == pytest.approx(8000.0)
 
