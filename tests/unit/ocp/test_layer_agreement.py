@@ -4,11 +4,10 @@ The OCP car held on the centreline (``OcpSettings(centreline=True)``) drives the
 the quasi-static lap; with one physics in both (camber with roll and travel and the
 roll-centre load transfer of the quasi-static car's suspension summary, ocp/car.py
 ``axle_geometry``, on by default; the yaw moment of the rear drive split in both) the two
-laps should agree within 2 % on FSG. Measured (road 0.75, 2 m grid): 20.146 s OCP
-against 20.647 s quasi-static, 2.5 % (1.0-2.0 % on the 1 m grid): the rest is in the
-moderate bends, where the OCP car brakes lightly to use the lean of its g-g diagram
-(docs/validation.md, Layer agreement), so the 2 % target is an expected failure, strict
-so that it reports when met.
+laps should agree within 2 % on FSG. Measured (road 0.75, the CLI's 1 m grid): 20.249 s
+OCP against 20.647 s quasi-static, 1.93 % (0.5 m grid: 20.260 s, so 1 m is converged to
+0.05 %; a 2 m grid is not: 20.146 s, its steps smooth the chicanes' yaw transients).
+Where the rest lies: docs/validation.md, Layer agreement.
 """
 
 from __future__ import annotations
@@ -35,7 +34,7 @@ def centreline_laps():
     track = load_track(reference_data("tracks", "amz_fssim_FSG_centreline.csv"), step_m=1.0)
     quasi_static = simulate_lap(vehicle, track)
     problem = MinimumLapTimeProblem(
-        car_from_vehicle(vehicle), track, OcpSettings(step_m=2.0, centreline=True)
+        car_from_vehicle(vehicle), track, OcpSettings(step_m=1.0, centreline=True)
     )
     result = problem.solve(initial_guess=quasi_static)
     assert result.success, result.message
@@ -51,13 +50,12 @@ def test_centreline_ocp_stays_on_the_centreline(centreline_laps):
 @pytest.mark.slow
 def test_centreline_ocp_is_not_slower_than_the_quasi_static_lap(centreline_laps):
     """The OCP optimises the same path's controls: it may not lose to the quasi-static
-    car's rule-based speed profile by more than its 2 m grid error (0.5 %)."""
+    car's rule-based speed profile (beyond its grid error, 0.1 % at 1 m)."""
     quasi_static, result = centreline_laps
-    assert result.lap_time_s <= 1.005 * quasi_static
+    assert result.lap_time_s <= 1.001 * quasi_static
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured 2.5 % on FSG at 2 m (docs/validation.md)")
 def test_centreline_ocp_within_two_percent_of_quasi_static(centreline_laps):
     quasi_static, result = centreline_laps
     assert result.lap_time_s == pytest.approx(quasi_static, rel=0.02)
