@@ -5,15 +5,21 @@ braking limits are stored as positive decelerations. SI units.
 
 At every speed of a grid the envelope holds:
 
-- the cornering limit ``ay_max(v)`` for left and for right turns: the largest lateral
-  acceleration both axles can hold in steady state (the yaw-moment balance: each axle's
-  lateral force is ``m ay`` times its static weight share, moved between the axles by the
-  yaw moment of the rear drive split, :func:`rear_drive_split`), while the driven rear
-  tyres also carry the drag and rolling resistance;
-- on a grid of lateral use ``ay = sin(theta) ay_max(v)``, the largest forward
-  acceleration (traction through the differential, engine power, every tyre's friction
-  ellipse) and the largest deceleration (fixed brake balance: the first axle to reach its
-  limit decides, plus the brake torque limit).
+- the cornering limits for left and for right turns, from the yaw-moment balance (each
+  axle's lateral force is ``m ay`` times its static weight share, moved between the axles
+  by the yaw moment of the rear drive split, :func:`rear_drive_split`): the steady limit
+  ``ay_steady(v)``, the largest lateral acceleration held at constant speed (the driven
+  rear tyres also carry the drag and rolling resistance), and the largest one,
+  ``ay_max(v)``, reached coasting or braking lightly. The g-g diagram leans: with the
+  drag off the rear tyres and load moved onto the front, the car corners harder than it
+  can at constant speed (the FSAE car: 0.4-0.8 % at 10-20 m/s);
+- on a grid of lateral use ``ay = sin(theta) ay_steady(v)`` and at ``ay_max(v)``, the
+  largest forward acceleration (traction through the differential, engine power, every
+  tyre's friction ellipse) and the largest deceleration (fixed brake balance: the first
+  axle to reach its limit decides, plus the brake torque limit). Beyond the steady limit
+  the car must brake to hold ``ay``: there the forward limit is the least deceleration
+  that does (negative), so a pass slows through a long bend to its steady speed. The
+  look-ups interpolate linearly in ``ay`` between the steady and the largest limit.
 
 Each tyre's limits come from its PAC2002 peaks at its own load and camber
 (:class:`~fsae_mbs.lapsim.tyre_limits.TyreLimits`); a tyre's longitudinal and lateral
@@ -40,6 +46,8 @@ N_THETA = 25  #: lateral-use nodes, theta from 0 to pi/2
 TOLERANCE = 1e-7
 ITP_K1, ITP_SLACK = 0.02, 3  #: truncation factor (per bracket width) and steps beyond bisection
 FEASIBILITY_MARGIN = 1e-9
+#: Decelerations beyond coasting at which the cornering limit is also sought, m/s^2.
+LEAN_DECELS = np.array([0.0, 0.25])
 
 
 @dataclass(frozen=True, eq=False)
@@ -52,17 +60,18 @@ class GGVEnvelope:
     speeds_m_per_s : ndarray, shape (nv,)
         Uniform speed grid from 0, m/s.
     theta_rad : ndarray, shape (nt,)
-        Uniform grid of lateral use, ``ay = sin(theta) ay_max(v)``, 0 to pi/2.
+        Uniform grid of lateral use up to the steady limit, ``ay = sin(theta)
+        ay_steady(v)``, 0 to pi/2; the tables have one column more, at ``ay_max(v)``.
     ay_max_m_per_s2 : dict
         ``"left"`` and ``"right"`` -> cornering limit at each speed (magnitudes), m/s^2.
     ax_accel_m_per_s2 : dict
-        Side -> largest forward acceleration, shape (nv, nt), m/s^2 (negative where the
+        Side -> largest forward acceleration, shape (nv, nt + 1), m/s^2 (negative where the
         car cannot hold speed).
     ax_brake_m_per_s2 : dict
-        Side -> largest deceleration (positive), shape (nv, nt), m/s^2.
+        Side -> largest deceleration (positive), shape (nv, nt + 1), m/s^2.
     ax_traction_m_per_s2 : dict
         Side -> largest forward acceleration the tyres allow whatever the engine (for the
-        clutch-slip launch), shape (nv, nt), m/s^2.
+        clutch-slip launch), shape (nv, nt + 1), m/s^2.
     coast_decel_m_per_s2 : ndarray, shape (nv,)
         Deceleration with neither drive nor brakes (drag and rolling resistance), m/s^2.
     build_time_s : float
@@ -73,6 +82,7 @@ class GGVEnvelope:
     speeds_m_per_s: np.ndarray
     theta_rad: np.ndarray
     ay_max_m_per_s2: dict
+    ay_steady_m_per_s2: dict
     ax_accel_m_per_s2: dict
     ax_brake_m_per_s2: dict
     ax_traction_m_per_s2: dict
@@ -102,18 +112,34 @@ class GGVEnvelope:
         theta = np.linspace(0.0, 0.5 * np.pi, n_theta)
         limits = _build_tyre_limits(car, car.max_load_n(v_top))
         model = _Limits(car, limits)
-        ay_max = model.cornering_limits(speeds)
+        steady, ay_max, lean_decel = model.cornering_limits(speeds)
         ay = {
-            side: sign * np.sin(theta)[None, :] * ay_max[side][:, None]
+            side: sign * np.sin(theta)[None, :] * steady[side][:, None]
             for side, sign in (("left", 1.0), ("right", -1.0))
         }
-        accel, traction, brake = model.grid_limits(speeds, ay)
+        tables = model.grid_limits(speeds, ay)
+        # the last column, at ay_max: the one deceleration that reaches it (or, where the
+        # steady limit is the largest, the steady column again)
+        leans = {side: ay_max[side] > steady[side] for side in ay}
+        accel, traction, brake = (
+            {
+                side: np.column_stack(
+                    [
+                        table[side],
+                        np.where(leans[side], sign * lean_decel[side], table[side][:, -1]),
+                    ]
+                )
+                for side in table
+            }
+            for table, sign in zip(tables, (-1.0, -1.0, 1.0), strict=True)
+        )
         coast = car.resistance_n(speeds) / car.mass_kg
         return cls(
             car,
             speeds,
             theta,
             ay_max,
+            steady,
             accel,
             brake,
             traction,
@@ -128,10 +154,11 @@ class GGVEnvelope:
         """Top of the speed grid, m/s."""
         return float(self.speeds_m_per_s[-1])
 
-    def ay_max(self, speed, left=True) -> np.ndarray:
-        """Cornering limit at ``speed`` for a left (or right) turn, m/s^2."""
-        table = self.ay_max_m_per_s2["left" if left else "right"]
-        return np.interp(speed, self.speeds_m_per_s, table)
+    def ay_max(self, speed, left=True, steady=False) -> np.ndarray:
+        """Cornering limit at ``speed`` for a left (or right) turn, m/s^2; ``steady``: the
+        limit holding the speed."""
+        tables = self.ay_steady_m_per_s2 if steady else self.ay_max_m_per_s2
+        return np.interp(speed, self.speeds_m_per_s, tables["left" if left else "right"])
 
     def ax_limits(self, speed, ay) -> tuple[np.ndarray, np.ndarray]:
         """Largest acceleration and largest deceleration at ``(speed, ay)``, m/s^2.
@@ -142,16 +169,23 @@ class GGVEnvelope:
         accel = np.empty(speed.shape)
         brake = np.empty(speed.shape)
         for side, mask in (("left", ay >= 0.0), ("right", ay < 0.0)):
-            theta = self.lateral_use_theta(speed[mask], np.abs(ay[mask]), side == "left")
-            accel[mask] = self._grid_lookup(self.ax_accel_m_per_s2[side], speed[mask], theta)
-            brake[mask] = self._grid_lookup(self.ax_brake_m_per_s2[side], speed[mask], theta)
+            column = self.column(speed[mask], np.abs(ay[mask]), side == "left")
+            accel[mask] = self._grid_lookup(self.ax_accel_m_per_s2[side], speed[mask], column)
+            brake[mask] = self._grid_lookup(self.ax_brake_m_per_s2[side], speed[mask], column)
         return accel, brake
 
-    def lateral_use_theta(self, speed, ay_abs, left=True) -> np.ndarray:
-        """``theta = asin(|ay| / ay_max(v))`` (clipped to pi/2), rad."""
-        limit = self.ay_max(speed, left)
-        use = np.where(limit > 0.0, ay_abs / np.where(limit > 0.0, limit, 1.0), 1.0)
-        return np.arcsin(np.clip(use, 0.0, 1.0))
+    def column(self, speed, ay_abs, left=True) -> np.ndarray:
+        """Where ``|ay|`` falls among the tables' columns (fractional): ``theta / dtheta``
+        with ``theta = asin(|ay| / ay_steady(v))`` up to the steady limit, then the last
+        column's share of the way from it to the largest limit (clipped there)."""
+        steady, largest = self.ay_max(speed, left, steady=True), self.ay_max(speed, left)
+        use = np.where(steady > 0.0, ay_abs / np.where(steady > 0.0, steady, 1.0), 1.0)
+        step = self.theta_rad[1] - self.theta_rad[0]
+        column = np.arcsin(np.clip(use, 0.0, 1.0)) / step
+        span = largest - steady
+        lean = np.where(span > 0.0, (ay_abs - steady) / np.where(span > 0.0, span, 1.0), 1.0)
+        last = self.theta_rad.size - 1
+        return np.where(use > 1.0, last + np.clip(lean, 0.0, 1.0), column)
 
     def boundary(self, speed: float, left_and_right: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """The g-g diagram at one speed: ``(ay, ax)`` around the envelope, m/s^2.
@@ -159,13 +193,16 @@ class GGVEnvelope:
         Traced from full braking through the left limit to full acceleration (and back
         through the right limit when ``left_and_right``).
         """
-        theta = self.theta_rad
+        columns = np.arange(self.theta_rad.size + 1.0)
         out_ay, out_ax = [], []
         for side, sign in (("left", 1.0), ("right", -1.0)) if left_and_right else (("left", 1.0),):
-            ay = sign * np.sin(theta) * self.ay_max(speed, side == "left")
-            speeds = np.full(theta.shape, float(speed))
-            accel = self._grid_lookup(self.ax_accel_m_per_s2[side], speeds, theta)
-            brake = self._grid_lookup(self.ax_brake_m_per_s2[side], speeds, theta)
+            steady = self.ay_max(speed, side == "left", steady=True)
+            ay = sign * np.append(
+                np.sin(self.theta_rad) * steady, self.ay_max(speed, side == "left")
+            )
+            speeds = np.full(columns.shape, float(speed))
+            accel = self._grid_lookup(self.ax_accel_m_per_s2[side], speeds, columns)
+            brake = self._grid_lookup(self.ax_brake_m_per_s2[side], speeds, columns)
             path_ay = np.concatenate([ay, ay[::-1]])
             path_ax = np.concatenate([-brake, accel[::-1]])
             if sign < 0:
@@ -174,27 +211,25 @@ class GGVEnvelope:
             out_ax.append(path_ax)
         return np.concatenate(out_ay), np.concatenate(out_ax)
 
-    def cornering_speed(self, curvature_1_per_m) -> np.ndarray:
+    def cornering_speed(self, curvature_1_per_m, steady: bool = False) -> np.ndarray:
         """Highest steady speed on a path of curvature ``kappa``: ``v^2 |kappa| = ay_max(v)``.
 
         Solved exactly for ``ay_max`` linear between the grid speeds; the top of the grid
         where no curvature limits the speed.
         """
+        tables = self.ay_steady_m_per_s2 if steady else self.ay_max_m_per_s2
         kappa = np.asarray(curvature_1_per_m, float)
         result = np.full(kappa.shape, self.top_speed_m_per_s)
         for side, mask in (("left", kappa >= 0.0), ("right", kappa < 0.0)):
-            result[mask] = _cornering_speed(
-                self.speeds_m_per_s, self.ay_max_m_per_s2[side], np.abs(kappa[mask])
-            )
+            result[mask] = _cornering_speed(self.speeds_m_per_s, tables[side], np.abs(kappa[mask]))
         return result
 
-    def _grid_lookup(self, table, speed, theta) -> np.ndarray:
+    def _grid_lookup(self, table, speed, column) -> np.ndarray:
         v_step = self.speeds_m_per_s[1] - self.speeds_m_per_s[0]
-        t_step = self.theta_rad[1] - self.theta_rad[0]
         xv = np.clip(speed / v_step, 0.0, self.speeds_m_per_s.size - 1.0)
-        xt = np.clip(theta / t_step, 0.0, self.theta_rad.size - 1.0)
+        xt = np.clip(column, 0.0, table.shape[1] - 1.0)
         i = np.minimum(xv.astype(int), self.speeds_m_per_s.size - 2)
-        k = np.minimum(xt.astype(int), self.theta_rad.size - 2)
+        k = np.minimum(xt.astype(int), table.shape[1] - 2)
         fi, fk = xv - i, xt - k
         return (table[i, k] * (1 - fk) + table[i, k + 1] * fk) * (1 - fi) + (
             table[i + 1, k] * (1 - fk) + table[i + 1, k + 1] * fk
@@ -345,22 +380,50 @@ class _Limits:
         return np.maximum(np.minimum(margin, slack / car.weight_n), -1.0)
 
     # -- limits -------------------------------------------------------------------------
-    def cornering_limits(self, speeds) -> dict:
-        """Largest |ay| at each speed with ax = 0, tyres carrying the resistance, m/s^2.
+    def cornering_limits(self, speeds) -> tuple[dict, dict, dict]:
+        """Cornering limits at each speed, m/s^2, each ``{"left": ..., "right": ...}``.
 
-        Returns ``{"left": ..., "right": ...}`` (magnitudes), both found in one search.
+        Returns
+        -------
+        steady : dict
+            Largest |ay| holding the speed (ax = 0, the tyres carrying the resistance).
+        largest : dict
+            Largest |ay| braking at coasting plus any of :data:`LEAN_DECELS`, or the
+            steady limit where that is larger (magnitudes).
+        decel : dict
+            The deceleration at which ``largest`` is reached (positive), or the coasting
+            deceleration where the steady limit is the largest.
+
+        All found in one search: the steady limit and each deceleration's limit.
         """
-        car = self.car
+        car, n_d = self.car, LEAN_DECELS.size + 1
+        n = 2 * speeds.size
         sign = np.repeat([1.0, -1.0], speeds.size)
         terms = _SpeedTerms(car, np.tile(speeds, 2), self.peaks.mu_max)
+        coast = terms.resistance_n / car.mass_kg
+        # element e: speed and side e % n; candidate e // n (0 steady, then decelerations)
+        decel = np.concatenate([np.zeros(n), (coast[None, :] + LEAN_DECELS[:, None]).ravel()])
+        every = np.tile(np.arange(n), n_d)
 
         def margin(ay_abs, index):
-            ay, at = sign[index] * ay_abs, terms.take(index)
-            caps = self.capacities(at.v, 0.0, ay, braking=False)
-            return self.traction_margin(at, 0.0, ay, caps)
+            out = np.empty(index.shape)
+            steady = index < n
+            for part, is_steady in ((steady, True), (~steady, False)):
+                if not part.any():  # the search's last steps often hold one kind only
+                    continue
+                at_speed = every[index[part]]
+                at, ay = terms.take(at_speed), sign[at_speed] * ay_abs[part]
+                if is_steady:
+                    caps = self.capacities(at.v, 0.0, ay, braking=False)
+                    out[part] = self.traction_margin(at, 0.0, ay, caps)
+                else:
+                    d = decel[index[part]]
+                    caps = self.capacities(at.v, -d, ay, traction=False)
+                    out[part] = self.brake_margin(at, d, ay, caps)
+            return out
 
-        everywhere = np.arange(sign.size)
-        low, high = np.zeros(sign.size), terms.grip_bound
+        everywhere = np.arange(n * n_d)
+        low, high = np.zeros(n * n_d), np.tile(terms.grip_bound, n_d)
         at_high = margin(high, everywhere)
         for _ in range(8):  # make sure the upper bracket is infeasible
             bad = at_high >= 0.0
@@ -368,8 +431,16 @@ class _Limits:
                 break
             high = np.where(bad, 2.0 * high, high)
             at_high = np.where(bad, margin(high, everywhere), at_high)
-        limit = _largest_feasible(low, high, margin, margin(low, everywhere), at_high)
-        return {"left": limit[: speeds.size], "right": limit[speeds.size :]}
+        found = _largest_feasible(low, high, margin, margin(low, everywhere), at_high)
+        found = found.reshape(n_d, n)
+        best = np.argmax(found, axis=0)  # ties keep the steady limit
+        largest = found[best, np.arange(n)]
+        at_decel = np.where(best > 0, decel.reshape(n_d, n)[best, np.arange(n)], coast)
+
+        def by_side(values):
+            return {"left": values[: speeds.size], "right": values[speeds.size :]}
+
+        return by_side(found[0]), by_side(largest), by_side(at_decel)
 
     def grid_limits(self, speeds, ay_by_side: dict) -> tuple[dict, dict, dict]:
         """Forward acceleration (engine and tyres), traction (tyres alone) and braking

@@ -5,12 +5,15 @@ positive in a left turn (ISO 8855 vehicle axes). SI units inside; the summary an
 channels carry their units in their names.
 
 Method (docs/procedures.md, "Quasi-static lap simulation"): the cornering limit at every
-point solves ``v^2 |kappa| = ay_max(v)`` on the g-g-v envelope; a forward pass limited by traction,
-power and gear shifts and a backward pass limited by braking integrate
+point solves ``v^2 |kappa| = ay_max(v)`` on the g-g-v envelope (the largest lateral
+acceleration, which may need light braking); a forward pass limited by traction, power
+and gear shifts (and beyond the steady cornering limit by the braking that holds the
+lateral acceleration) and a backward pass limited by braking integrate
 ``v^2 = u^2 + 2 a s`` between points (a trapezoidal predictor-corrector in ``a``), and
 the speed is their point-wise minimum. A closed lap starts both passes at its slowest
-corner, so the solution is periodic; an open track starts from ``start_speed_m_per_s``
-(standing start by default). Time over each step is ``2 ds / (u + v)``.
+corner (at the speed the forward pass arrives back there with), so the solution is
+periodic; an open track starts from ``start_speed_m_per_s`` (standing start by
+default). Time over each step is ``2 ds / (u + v)``.
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ from fsae_mbs.units import KPH, RPM, G
 from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 
 DOWNSHIFT_HYSTERESIS = 0.97  #: speed ratio below the last upshift before a downshift
+CLOSING_PASSES = 3  #: forward passes a closed lap may repeat to start where it arrives
 #: Why the speed is what it is at a point (the ``limit`` channel).
 LIMIT_CODES = {"cornering": 0, "acceleration": 1, "braking": 2}
 
@@ -249,7 +253,7 @@ def steady_state_cornering_speed(model, radius_m: float, left: bool = True) -> f
     """Highest steady speed on a circle of ``radius_m`` (for cross-checks), m/s."""
     envelope = model if isinstance(model, GGVEnvelope) else build_envelope(model)
     kappa = (1.0 if left else -1.0) / radius_m
-    return float(envelope.cornering_speed(np.array([kappa]))[0])
+    return float(envelope.cornering_speed(np.array([kappa]), steady=True)[0])
 
 
 # -- the passes ------------------------------------------------------------------------
@@ -284,6 +288,15 @@ def _solve_speeds(envelope, track, v_limit, start_speed, end_speed, launch):
             launch = v0 == 0.0 and envelope.car.drive.powertrain.engine_inertia_kg_m2 > 0.0
     passes = _Passes(envelope, track.curvature_1_per_m[order], v_limit[order], ds)
     forward = passes.forward(v0, passes.launch(envelope) if launch else None)
+    if track.closed:
+        # beyond the steady cornering limit the car must brake, so the lap may arrive back
+        # at its slowest point below the limit it started at: start there again (the
+        # arrival from a lower start is the same to 1e-9 m/s after one more pass)
+        for _ in range(CLOSING_PASSES):
+            if forward[-1] >= v0 - 1e-9:
+                break
+            v0 = v_end = float(forward[-1])
+            forward = passes.forward(v0)
     backward = passes.backward(min(v_end, float(v_limit[order][-1])))
     speed = np.minimum(forward, backward)
     if track.closed:
@@ -296,8 +309,9 @@ def _solve_speeds(envelope, track, v_limit, start_speed, end_speed, launch):
 class _Passes:
     """The forward and backward integrations, in plain Python floats for speed.
 
-    Limits are looked up at the actual speed: ``theta = asin(v^2 |kappa| / ay_max(v))``,
-    then bilinear interpolation in the envelope's (speed, theta) tables.
+    Limits are looked up at the actual speed: ``theta = asin(v^2 |kappa| / ay_steady(v))``
+    up to the steady limit, linear in ``ay`` beyond it to the largest limit, then
+    bilinear interpolation in the envelope's (speed, lateral use) tables.
     """
 
     def __init__(self, envelope: GGVEnvelope, kappa, v_limit, ds):
@@ -309,6 +323,7 @@ class _Passes:
         self.side = (np.asarray(kappa) < 0.0).astype(int).tolist()  # 0 left, 1 right
         sides = ("left", "right")
         self.ay_max = [envelope.ay_max_m_per_s2[side].tolist() for side in sides]
+        self.ay_steady = [envelope.ay_steady_m_per_s2[side].tolist() for side in sides]
         self.tables = {
             name: [getattr(envelope, name)[side].ravel().tolist() for side in sides]
             for name in ("ax_accel_m_per_s2", "ax_brake_m_per_s2", "ax_traction_m_per_s2")
@@ -324,8 +339,10 @@ class _Passes:
         """``limit(i, v)``: the envelope's ``name`` limit at point ``i`` and speed ``v``,
         m/s^2, as a closure over plain floats (the passes' inner loop calls it)."""
         inv_dv, inv_dtheta = self.inv_dv, self.inv_dtheta
-        j_top, k_top, n_theta = self.n_speeds - 2, self.n_theta - 2, self.n_theta
+        j_top, k_top, k_lean = self.n_speeds - 2, self.n_theta - 2, self.n_theta - 1
+        n_columns = self.n_theta + 1  # the theta grid, then the largest limit
         kappa, sides, ay_max_by_side = self.kappa, self.side, self.ay_max
+        ay_steady_by_side = self.ay_steady
         tables, asin = self.tables[name], math.asin
 
         def limit(i: int, v: float) -> float:
@@ -337,18 +354,26 @@ class _Passes:
             if f > 1.0:
                 f = 1.0
             side = sides[i]
-            ay_max = ay_max_by_side[side]
-            ay_limit = ay_max[j] + (ay_max[j + 1] - ay_max[j]) * f
-            use = v * v * kappa[i] / ay_limit if ay_limit > 0.0 else 1.0
-            t = asin(use if use < 1.0 else 1.0) * inv_dtheta
-            k = int(t)
-            if k > k_top:
-                k = k_top
-            g = t - k
+            steady = ay_steady_by_side[side]
+            ay_steady = steady[j] + (steady[j + 1] - steady[j]) * f
+            ay = v * v * kappa[i]
+            if ay <= ay_steady:
+                t = asin(ay / ay_steady) * inv_dtheta if ay_steady > 0.0 else 0.0
+                k = int(t)
+                if k > k_top:
+                    k = k_top
+                g = t - k
+            else:  # between the steady and the largest limit, linear in ay
+                largest = ay_max_by_side[side]
+                span = largest[j] + (largest[j + 1] - largest[j]) * f - ay_steady
+                g = (ay - ay_steady) / span if span > 0.0 else 1.0
+                if g > 1.0:
+                    g = 1.0
+                k = k_lean
             table = tables[side]
-            base = j * n_theta + k
+            base = j * n_columns + k
             low = table[base] + (table[base + 1] - table[base]) * g
-            base += n_theta
+            base += n_columns
             high = table[base] + (table[base + 1] - table[base]) * g
             return low + (high - low) * f
 

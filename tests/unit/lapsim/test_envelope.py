@@ -43,7 +43,7 @@ def peak_fy(tyre, fz, gamma, pressure, positive=True):
 
 
 def test_cornering_limit_saturates_an_axle(envelope, tyre):
-    """At ay_max(v) (ax = 0) one axle's lateral force equals what its two tyres can give:
+    """At the steady limit (ax = 0) one axle's lateral force equals what its two tyres can give:
     their lateral peaks, at the rear reduced on the friction ellipse by the drive force
     that holds the speed (drag and rolling resistance). The limited-slip differential
     splits that drive in proportion to the rear tyres' traction peaks, by at most its bias
@@ -54,7 +54,7 @@ def test_cornering_limit_saturates_an_axle(envelope, tyre):
     car = envelope.car
     bias = car.differential_bias_ratio
     for v in (5.0, 20.0):
-        ay = float(envelope.ay_max(v))
+        ay = float(envelope.ay_max(v, steady=True))
         state = car.corner_states(v, 0.0, ay)
         fz, gamma = state["fz_n"], state["inclination_rad"]
         pressure = car.tyre_pressure_pa["front"]
@@ -73,6 +73,20 @@ def test_cornering_limit_saturates_an_axle(envelope, tyre):
         need_rear = car.mass_kg * ay - need_front
         use = [need_front / (lateral[0] + lateral[1]), need_rear / (lateral[2] + lateral[3])]
         assert max(use) == pytest.approx(1.0, abs=5e-3)
+
+
+def test_g_g_diagram_leans_towards_braking(envelope):
+    """With the drag off the driven tyres and load moved onto the front, the car corners
+    harder than it can at constant speed: ay_max is above the steady limit (measured
+    0.24 % at 5 m/s to 1.6 % at 25 m/s), and there the forward limit is a deceleration
+    of at least the coasting one; at the steady limit the car holds its speed."""
+    for v in (5.0, 15.0, 25.0):
+        steady, largest = float(envelope.ay_max(v, steady=True)), float(envelope.ay_max(v))
+        assert largest > 1.001 * steady
+        coast = np.interp(v, envelope.speeds_m_per_s, envelope.coast_decel_m_per_s2)
+        accel, brake = (float(x) for x in envelope.ax_limits(v, largest))
+        assert accel <= -coast + 1e-6 and brake >= -accel
+        assert float(envelope.ax_limits(v, steady)[0]) == pytest.approx(0.0, abs=1e-6)
 
 
 def test_straight_braking_limit_locks_the_first_axle(envelope, tyre):

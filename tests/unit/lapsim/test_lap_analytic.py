@@ -134,8 +134,8 @@ def test_friction_ellipse_without_load_transfer():
     env = GGVEnvelope.build(make_car(cg_height=0.0, roll_centre=0.0, power_w=1e6))
     theta = env.theta_rad
     for side in ("left", "right"):
-        brake = env.ax_brake_m_per_s2[side][5]
-        accel = env.ax_accel_m_per_s2[side][5]
+        brake = env.ax_brake_m_per_s2[side][5, :-1]  # the theta grid (no lean here)
+        accel = env.ax_accel_m_per_s2[side][5, :-1]
         np.testing.assert_allclose(brake, 1.5 * G * np.cos(theta), rtol=1e-6, atol=1e-6)
         np.testing.assert_allclose(accel, 0.5 * 1.5 * G * np.cos(theta), rtol=1e-6, atol=1e-6)
 

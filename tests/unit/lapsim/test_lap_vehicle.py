@@ -210,11 +210,15 @@ def test_road_friction_slows_the_lap(vehicle, tyre, envelope, autocross_lap):
 
 
 def test_circle_speed_matches_the_tyre_limit(envelope):
-    """On a 9.125 m skidpad circle the speed satisfies v^2 / R = ay_max(v)."""
+    """On a 9.125 m skidpad circle the speed is the one the car can hold: v^2 / R is the
+    steady cornering limit, not the larger one it reaches only braking (the lap slows from
+    the latter to the former)."""
     result = simulate_lap(envelope, Track.circle(9.125, left=False))
-    v = result.speed_m_per_s[0]
-    assert v**2 / 9.125 == pytest.approx(envelope.ay_max(v, left=False), rel=1e-6)
-    assert 1.2 * G < v**2 / 9.125 < 3.0 * G  # a slick's grip, not more (tyre: mu ~2.2-2.5)
+    v = result.speed_m_per_s
+    steady = envelope.ay_max(v, left=False, steady=True)
+    np.testing.assert_allclose(v**2 / 9.125, steady, rtol=1e-6)
+    assert np.all(steady < envelope.ay_max(v, left=False))
+    assert 1.2 * G < v[0] ** 2 / 9.125 < 3.0 * G  # a slick's grip, not more (mu ~2.2-2.5)
 
 
 # -- set-up effects --------------------------------------------------------------------------
