@@ -12,7 +12,7 @@ At every speed of a grid the envelope holds:
   rear tyres also carry the drag and rolling resistance), and the largest one,
   ``ay_max(v)``, reached coasting or braking lightly. The g-g diagram leans: with the
   drag off the rear tyres and load moved onto the front, the car corners harder than it
-  can at constant speed (the FSAE car: 0.4-0.8 % at 10-20 m/s);
+  can at constant speed (the FSAE car: 0.45 % at 10 m/s, 1.2 % at 20 m/s);
 - on a grid of lateral use ``ay = sin(theta) ay_steady(v)`` and at ``ay_max(v)``, the
   largest forward acceleration (traction through the differential, engine power, every
   tyre's friction ellipse) and the largest deceleration (fixed brake balance: the first
@@ -47,6 +47,9 @@ TOLERANCE = 1e-7
 ITP_K1, ITP_SLACK = 0.02, 3  #: truncation factor (per bracket width) and steps beyond bisection
 FEASIBILITY_MARGIN = 1e-9
 #: Decelerations beyond coasting at which the cornering limit is also sought, m/s^2.
+#: Measured on the FSAE car: a finer set (0 to 3 in steps of 0.25) finds its largest
+#: |ay| at these two below 25 m/s (at most 1.0 beyond coasting at 31 m/s) and takes
+#: 2 ms off FSG's 20.61 s lap, at four times the cost of the cornering search.
 LEAN_DECELS = np.array([0.0, 0.25])
 
 
