@@ -48,8 +48,8 @@ ITP_K1, ITP_SLACK = 0.02, 3  #: truncation factor (per bracket width) and steps 
 FEASIBILITY_MARGIN = 1e-9
 #: Decelerations beyond coasting at which the cornering limit is also sought, m/s^2.
 #: Measured on the FSAE car: a finer set (0 to 3 in steps of 0.25) finds its largest
-#: |ay| at these two below 25 m/s (at most 1.0 beyond coasting at 31 m/s) and takes
-#: 2 ms off FSG's 20.61 s lap, at four times the cost of the cornering search.
+#: |ay| at these two below 25 m/s (at most 1.0 beyond coasting at 31 m/s) and gives the
+#: same FSG lap to 0.1 ms, at four times the cost of the cornering search.
 LEAN_DECELS = np.array([0.0, 0.25])
 
 
