@@ -296,7 +296,7 @@ def _solve_speeds(envelope, track, v_limit, start_speed, end_speed, launch):
             if forward[-1] >= v0 - 1e-9:
                 break
             v0 = v_end = float(forward[-1])
-            forward = passes.forward(v0)
+            forward = passes.forward(v0, rejoin=forward)
     backward = passes.backward(min(v_end, float(v_limit[order][-1])))
     speed = np.minimum(forward, backward)
     if track.closed:
@@ -388,11 +388,16 @@ class _Passes:
         j = min(int(v * self.inv_dv + 0.5), self.n_speeds - 1)
         return self.gears[j]
 
-    def forward(self, v0: float, prefix: list[float] | None = None) -> np.ndarray:
+    def forward(
+        self, v0: float, prefix: list[float] | None = None, rejoin: np.ndarray | None = None
+    ) -> np.ndarray:
         """Traction-, power- and shift-limited acceleration from ``v0``.
 
         ``prefix``: speeds already known at the first points (a launch); the pass goes on
-        from the last of them.
+        from the last of them. ``rejoin``: an earlier pass from a higher start; where this
+        one reaches the cornering limit at a point where that one was at it too (and no
+        shift is under way), the rest is that pass's: both go on from the same speed in
+        the gear that speed selects (tested against the whole pass).
         """
         n = len(self.v_limit)
         accel, ds, v_limit = self.limiter("ax_accel_m_per_s2"), self.ds, self.v_limit
@@ -437,6 +442,9 @@ class _Passes:
             elif new_gear < gear and (capped or new < DOWNSHIFT_HYSTERESIS * v_shift):
                 gear = new_gear  # no gear hunting: a downshift needs a clear drop in speed
             out[i + 1] = v = new
+            if rejoin is not None and capped and rejoin[i + 1] == new and cut <= 0.0:
+                out[i + 2 :] = rejoin[i + 2 :]
+                break
         return np.array(out)
 
     @staticmethod

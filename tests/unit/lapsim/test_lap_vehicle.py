@@ -11,6 +11,7 @@ from support import reference_data
 from fsae_mbs import load_vehicle
 from fsae_mbs.kinematics import axle_metrics
 from fsae_mbs.lapsim import GGVEnvelope, QuasiStaticCar, simulate_lap
+from fsae_mbs.lapsim.lap import _Passes
 from fsae_mbs.lapsim.suspension import SuspensionSummary
 from fsae_mbs.track import Track, load_track
 from fsae_mbs.tyre import Pac2002Tyre
@@ -219,6 +220,26 @@ def test_circle_speed_matches_the_tyre_limit(envelope):
     np.testing.assert_allclose(v**2 / 9.125, steady, rtol=1e-6)
     assert np.all(steady < envelope.ay_max(v, left=False))
     assert 1.2 * G < v[0] ** 2 / 9.125 < 3.0 * G  # a slick's grip, not more (mu ~2.2-2.5)
+
+
+def test_closed_lap_restarts_where_it_arrives(envelope):
+    """Beyond the steady cornering limit the car must brake, so a closed lap started at its
+    slowest corner's limit arrives back there slower: it starts again from that speed
+    (periodic to 1e-9 m/s), and the repeated pass, which takes the first pass's speeds
+    from where both are at the cornering limit, equals the whole pass."""
+    track = load_track(AUTOCROSS)
+    result = simulate_lap(envelope, track)
+    first = int(np.argmin(result.channels["cornering_limit_m_per_s"]))
+    assert result.speed_m_per_s[first] < result.channels["cornering_limit_m_per_s"][first]
+    order = np.append(np.roll(np.arange(track.n_points), -first), first)
+    limit = envelope.cornering_speed(track.curvature_1_per_m)[order]
+    passes = _Passes(
+        envelope, track.curvature_1_per_m[order], limit, np.roll(track.segment_lengths_m, -first)
+    )
+    start = passes.forward(float(limit[0]))
+    whole = passes.forward(float(start[-1]))
+    np.testing.assert_array_equal(passes.forward(float(start[-1]), rejoin=start), whole)
+    assert whole[-1] == pytest.approx(start[-1], abs=1e-9)
 
 
 # -- set-up effects --------------------------------------------------------------------------
