@@ -11,8 +11,9 @@ the functions back with ``casadi.external``. A second build of the same car find
 library and pays nothing; a changed car is a new hash. Compiling is atomic (a temporary
 file renamed into place), so processes of a study can share the cache.
 
-The cache is ``$FSAE_MBS_CACHE`` or ``$XDG_CACHE_HOME/fsae_mbs`` (default
-``~/.cache/fsae_mbs``), and the compiler ``$CC`` or the first of ``cc``, ``gcc`` and
+The cache is the folder ``$FSAE_MBS_CACHE`` names (as for the tyre tables; ``off``: a
+temporary folder, removed once loaded), else ``$XDG_CACHE_HOME/fsae_mbs/ocp`` (default
+``~/.cache/fsae_mbs/ocp``), and the compiler ``$CC`` or the first of ``cc``, ``gcc`` and
 ``clang`` on the PATH. Without one (or when compiling fails) the functions are returned
 as they are, with a warning that says why: the solve is the same, only slower.
 """
@@ -23,6 +24,7 @@ import hashlib
 import os
 import shutil
 import subprocess
+import tempfile
 import uuid
 import warnings
 from pathlib import Path
@@ -35,12 +37,15 @@ FLAGS = ("-O1", "-shared", "-fPIC")
 COMPILE_TIMEOUT_S = 600.0
 
 
-def cache_dir() -> Path:
-    """Where compiled libraries are kept."""
-    if os.environ.get("FSAE_MBS_CACHE"):
-        return Path(os.environ["FSAE_MBS_CACHE"])
+def cache_dir() -> Path | None:
+    """Where compiled libraries are kept (None: the cache is off)."""
+    setting = os.environ.get("FSAE_MBS_CACHE")
+    if setting == "off":
+        return None
+    if setting:
+        return Path(setting).expanduser()
     base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "fsae_mbs"
+    return Path(base) / "fsae_mbs" / "ocp"
 
 
 def compiler() -> str | None:
@@ -72,7 +77,9 @@ def compiled(functions: list[ca.Function], prefix: str = "fsae_mbs") -> list[ca.
     source = generator.dump()
     cc = compiler()
     key = hashlib.sha256("\n".join((source, ca.__version__, *FLAGS)).encode()).hexdigest()
-    library = cache_dir() / f"{prefix}_{key[:20]}.so"
+    folder = cache_dir()
+    scratch = None if folder else tempfile.TemporaryDirectory(prefix="fsae_mbs_")
+    library = Path(folder or scratch.name) / f"{prefix}_{key[:20]}.so"
     try:
         if not library.is_file():
             if cc is None:
@@ -90,6 +97,9 @@ def compiled(functions: list[ca.Function], prefix: str = "fsae_mbs") -> list[ca.
             stacklevel=2,
         )
         return list(functions)
+    finally:
+        if scratch is not None:
+            scratch.cleanup()  # the loaded library stays mapped
 
 
 def _compile(source: str, library: Path, cc: str) -> None:

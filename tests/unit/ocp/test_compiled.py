@@ -3,6 +3,8 @@ and fall back to the virtual machine with a warning when there is no compiler.""
 
 from __future__ import annotations
 
+import tempfile
+
 import numpy as np
 import pytest
 
@@ -48,3 +50,16 @@ def test_without_a_compiler_the_functions_run_as_they_are(tmp_path, monkeypatch)
         result = compiled(list(functions), prefix="test")
     assert result == list(functions)
     assert not list(tmp_path.glob("*.so")) and not list(tmp_path.glob(".*"))
+
+
+def test_with_the_cache_off_the_library_is_not_kept(tmp_path, monkeypatch):
+    if compiled_module.compiler() is None:
+        pytest.skip("no C compiler on this machine")
+    monkeypatch.setenv("FSAE_MBS_CACHE", "off")
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # where the scratch folder goes
+    value, _ = _functions()
+    (with_c,) = compiled([value], prefix="test")
+    assert with_c.is_a("External")
+    np.testing.assert_array_equal(np.array(with_c([0.3, -1.2, 0.7], 2.5)),
+                                  np.array(value([0.3, -1.2, 0.7], 2.5)))  # fmt: skip
+    assert not list(tmp_path.iterdir())  # compiled there, loaded, removed
