@@ -66,10 +66,15 @@ class GGVEnvelope:
         Uniform grid of lateral use up to the steady limit, ``ay = sin(theta)
         ay_steady(v)``, 0 to pi/2; the tables have one column more, at ``ay_max(v)``.
     ay_max_m_per_s2 : dict
-        ``"left"`` and ``"right"`` -> cornering limit at each speed (magnitudes), m/s^2.
+        ``"left"`` and ``"right"`` -> cornering limit at each speed (magnitudes), m/s^2:
+        the largest lateral acceleration, coasting or braking lightly where that gives
+        more than the steady limit.
+    ay_steady_m_per_s2 : dict
+        Side -> cornering limit holding the speed (ax = 0), m/s^2.
     ax_accel_m_per_s2 : dict
         Side -> largest forward acceleration, shape (nv, nt + 1), m/s^2 (negative where the
-        car cannot hold speed).
+        car cannot hold speed; in the last column, minus the deceleration at which the
+        car reaches ``ay_max``).
     ax_brake_m_per_s2 : dict
         Side -> largest deceleration (positive), shape (nv, nt + 1), m/s^2.
     ax_traction_m_per_s2 : dict
@@ -215,10 +220,11 @@ class GGVEnvelope:
         return np.concatenate(out_ay), np.concatenate(out_ax)
 
     def cornering_speed(self, curvature_1_per_m, steady: bool = False) -> np.ndarray:
-        """Highest steady speed on a path of curvature ``kappa``: ``v^2 |kappa| = ay_max(v)``.
+        """Highest speed on a path of curvature ``kappa``: ``v^2 |kappa| = ay_max(v)``, m/s.
 
         Solved exactly for ``ay_max`` linear between the grid speeds; the top of the grid
-        where no curvature limits the speed.
+        where no curvature limits the speed. ``steady``: the speed the car can hold (the
+        steady limit) instead of the highest it can pass at.
         """
         tables = self.ay_steady_m_per_s2 if steady else self.ay_max_m_per_s2
         kappa = np.asarray(curvature_1_per_m, float)

@@ -432,7 +432,7 @@ class MinimumLapTimeProblem:
         self._nlp_functions = ca.Function("lap_parts", [w], [lap_time, regularisation])
         options = {
             "print_time": False,
-            "calc_lam_p": False,
+            "calc_lam_p": False,  # no NLP parameters (it would differentiate compiled code)
             "ipopt.print_level": settings.print_level,
             "ipopt.max_iter": settings.max_iterations,
             "ipopt.max_wall_time": settings.max_wall_time_s,
