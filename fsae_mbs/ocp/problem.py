@@ -31,9 +31,10 @@ Choices, as measured on the FSG track (308 m; ``benchmarks/bench_ocp.py``):
   functions are compiled to C and cached (:mod:`~fsae_mbs.ocp.compiled`): the function
   evaluations of a solve on FSG took 47 s of 61 s in CasADi's virtual machine and take
   2.6 s compiled.
-- Initial guess: the quasi-static lap's speed on the centreline with kinematic steer,
-  rigid-body load transfer and slips from the axle forces. (A guess trimmed to steady
-  motion at every point was tried and measured worse: it starts IPOPT at the grip limit.)
+- Initial guess: 0.9 of the quasi-static lap's speed on the centreline with kinematic
+  steer, rigid-body load transfer and slips from the axle forces. (A guess trimmed to
+  steady motion at every point was tried and measured worse: it starts IPOPT at the grip
+  limit; so did the full quasi-static speed, see :data:`GUESS_SPEED_SHARE`.)
   A car given as data (no FSAE vehicle) starts from a point-mass lap of its own
   friction, power and brakes (:mod:`~fsae_mbs.ocp.guess`).
 - Linear solver MUMPS (SPRAL, the other one bundled, took 2.5 times longer); warm starts
@@ -101,9 +102,17 @@ STEADY_STATE_GUESSES_G = (1.5, 0.8, 2.2)
 #: IPOPT options of a solve from an initial guess: the barrier parameter starts at 0.01
 #: instead of IPOPT's 0.1 (measured: Catalunya's F1 at 500 points converged from all four
 #: guesses tried, 0.7-1.0 of the friction, in 214-433 iterations, laps 75.10-75.54 s,
-#: where 0.1 failed twice and found 75.39-76.05 s; on FSG and the autocross track the
-#: FSAE car found equal or faster optima, on the centreline 20.25 s instead of 20.70 s).
+#: where 0.1 failed twice and found 75.39-76.05 s; the FSAE car found faster or equal
+#: optima on FSG and the autocross centreline, 20.25 s instead of 20.70 s on FSG's,
+#: and 19 ms slower on the autocross racing line).
 COLD_START_OPTIONS = {"mu_init": 1e-2}
+
+#: Share of a speed trace's speed (the quasi-static lap's by default) at which the initial
+#: guess drives: inside the limit, as the point-mass guess. Measured on FSG and the
+#: autocross, racing line and centreline, 1 m: 0.9 found 16.815, 20.249, 37.258 and
+#: 45.462 s, the best optima known or within 0.05 % of them; the full speed found 16.856,
+#: 20.249, 37.739 and 45.850 s, and 0.95 found 20.552 s on the FSG centreline.
+GUESS_SPEED_SHARE = 0.9
 
 #: IPOPT options of a warm-started solve: keep the given point and multipliers (tiny
 #: bound pushes) and start the barrier parameter near its end value (measured on FSG: a
@@ -546,7 +555,9 @@ class MinimumLapTimeProblem:
             Values (SI, keys of :data:`PARAMETER_KEYS`) of the parameters held fixed, and
             the start values of the free ones; default 0 (the set-up).
         initial_guess : LapResult or OcpResult, optional
-            A speed trace to start from; default the quasi-static lap on the centreline
+            A speed trace to start from, driven at :data:`GUESS_SPEED_SHARE` of its speed
+            (an OcpResult: its states and controls as they are); default the
+            quasi-static lap on the centreline
             (a car model without a vehicle: a point-mass lap from its own friction,
             power and brakes, :func:`fsae_mbs.ocp.guess.point_mass_lap`).
         warm_start : OcpResult, optional
@@ -751,18 +762,20 @@ class MinimumLapTimeProblem:
         return (nx + nu) * m + npar
 
     def _guess_speed(self, initial_guess) -> np.ndarray:
+        share = GUESS_SPEED_SHARE
         if initial_guess is None and self.car_model.vehicle is None:
             from fsae_mbs.ocp.guess import point_mass_lap
 
-            initial_guess = point_mass_lap(self, self.grid.s_m)
+            # inside the limit already (its own share of the friction)
+            initial_guess, share = point_mass_lap(self, self.grid.s_m), 1.0
         elif initial_guess is None:
             initial_guess = quasi_static_lap(self.car_model.vehicle, self.track)
         s = np.asarray(initial_guess.s_m, dtype=float)
         v = np.asarray(initial_guess.speed_m_per_s, dtype=float)
         if self.track.closed:
             period = self.track.length_m
-            return np.interp(self.grid.s_m % period, s, v, period=period)
-        return np.interp(self.grid.s_m, s, v)
+            return share * np.interp(self.grid.s_m % period, s, v, period=period)
+        return share * np.interp(self.grid.s_m, s, v)
 
     # -- result -----------------------------------------------------------------------------
     def _result(self, solution, stats, solve_time, lbx, ubx, free) -> OcpResult:
