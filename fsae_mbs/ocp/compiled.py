@@ -35,6 +35,9 @@ import casadi as ca
 #: within 15 % of -O2, which takes 9 s.
 FLAGS = ("-O1", "-shared", "-fPIC")
 COMPILE_TIMEOUT_S = 600.0
+#: Libraries kept in the cache (the most recently built): every set-up is a new library,
+#: since the car's numbers are constants in the code (about 0.3 MB each for an FSAE car).
+MAX_LIBRARIES = 64
 
 
 def cache_dir() -> Path | None:
@@ -85,6 +88,7 @@ def compiled(functions: list[ca.Function], prefix: str = "fsae_mbs") -> list[ca.
             if cc is None:
                 raise RuntimeError("no C compiler found (set CC, or install gcc)")
             _compile(source, library, cc)
+            _prune(library.parent, keep=library)
         # finite differences only so that nlpsol can build (and never call) derivatives
         # of functions whose exact derivatives it is given separately
         options = {"enable_fd": True}
@@ -100,6 +104,14 @@ def compiled(functions: list[ca.Function], prefix: str = "fsae_mbs") -> list[ca.
     finally:
         if scratch is not None:
             scratch.cleanup()  # the loaded library stays mapped
+
+
+def _prune(folder: Path, keep: Path) -> None:
+    """Remove the oldest libraries beyond :data:`MAX_LIBRARIES` (a loaded one stays mapped)."""
+    libraries = sorted(folder.glob("*.so"), key=lambda path: path.stat().st_mtime)
+    for old in libraries[: max(len(libraries) - MAX_LIBRARIES, 0)]:
+        if old != keep:
+            old.unlink(missing_ok=True)
 
 
 def _compile(source: str, library: Path, cc: str) -> None:

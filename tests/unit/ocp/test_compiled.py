@@ -63,3 +63,15 @@ def test_with_the_cache_off_the_library_is_not_kept(tmp_path, monkeypatch):
     np.testing.assert_array_equal(np.array(with_c([0.3, -1.2, 0.7], 2.5)),
                                   np.array(value([0.3, -1.2, 0.7], 2.5)))  # fmt: skip
     assert not list(tmp_path.iterdir())  # compiled there, loaded, removed
+
+
+def test_the_cache_keeps_the_newest_libraries(tmp_path, monkeypatch):
+    if compiled_module.compiler() is None:
+        pytest.skip("no C compiler on this machine")
+    monkeypatch.setenv("FSAE_MBS_CACHE", str(tmp_path))
+    monkeypatch.setattr(compiled_module, "MAX_LIBRARIES", 2)
+    x = ca.SX.sym("x")
+    for power in (2, 3, 4):  # three different functions: three libraries built
+        (function,) = compiled([ca.Function("test_prune", [x], [x**power])], prefix="test")
+        assert float(function(2.0)) == 2.0**power
+    assert len(list(tmp_path.glob("*.so"))) == 2
