@@ -107,11 +107,15 @@ def compiled(functions: list[ca.Function], prefix: str = "fsae_mbs") -> list[ca.
 
 
 def _prune(folder: Path, keep: Path) -> None:
-    """Remove the oldest libraries beyond :data:`MAX_LIBRARIES` (a loaded one stays mapped)."""
-    libraries = sorted(folder.glob("*.so"), key=lambda path: path.stat().st_mtime)
-    for old in libraries[: max(len(libraries) - MAX_LIBRARIES, 0)]:
-        if old != keep:
-            old.unlink(missing_ok=True)
+    """Remove the oldest libraries beyond :data:`MAX_LIBRARIES` (a loaded one stays
+    mapped). Best effort: another process may be pruning the same folder."""
+    try:
+        libraries = sorted(folder.glob("*.so"), key=lambda path: path.stat().st_mtime)
+        for old in libraries[: max(len(libraries) - MAX_LIBRARIES, 0)]:
+            if old != keep:
+                old.unlink(missing_ok=True)
+    except OSError:
+        pass
 
 
 def _compile(source: str, library: Path, cc: str) -> None:
