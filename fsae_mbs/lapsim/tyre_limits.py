@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs._cache import cache_folder
+
 N_LOADS = 33  #: load nodes from 0 to the table's largest load
 INCLINATION_LIMIT_RAD = np.radians(10.0)  #: table spans +- this inclination
 N_INCLINATIONS = 21
@@ -34,10 +36,8 @@ SLIP_RATIO_LIMIT = 0.40  #: slip ratios sampled in +- this range
 N_SLIP_RATIOS = 81
 N_USE = 41  #: nodes of the inverse tables, force / peak from -1 to 1
 CACHE_SIZE = 16  #: tables kept in memory by :func:`cached_tyre_limits` (about 1 MB each)
-#: Environment variable naming the folder of the tables kept on disk ("off": none kept);
-#: default ``$XDG_CACHE_HOME/fsae_mbs/tyre_limits`` (``~/.cache`` without it).
-CACHE_ENV = "FSAE_MBS_CACHE"
-
+# tables kept on disk: fsae_mbs._cache.cache_folder("tyre_limits") ($FSAE_MBS_CACHE, "off":
+# none kept; default ~/.cache/fsae_mbs/tyre_limits)
 _CACHE: OrderedDict = OrderedDict()
 
 
@@ -273,9 +273,9 @@ def cached_tyre_limits(tyre, pressure_pa: float | None, max_load_n: float) -> Ty
     which scales the tyre's coefficients), so most new set-ups find theirs here. Tyres
     are matched by their content (:func:`tyre_fingerprint`); a tyre without one is built
     every time. The last :data:`CACHE_SIZE` tables are kept in memory, read-only, and
-    every table on disk (:data:`CACHE_ENV`), so that a new process (a study's case, a
-    ``fsae-mbs lap`` command) finds it too. The disk key also holds a hash of the tyre
-    model's and this module's source, so changed code never reads old tables.
+    every table on disk (:func:`~fsae_mbs._cache.cache_folder`), so that a new process (a
+    study's case, a ``fsae-mbs lap`` command) finds it too. The disk key also holds a hash
+    of the tyre model's and this module's source, so changed code never reads old tables.
     """
     fingerprint = tyre_fingerprint(tyre)
     if fingerprint is None:
@@ -307,14 +307,9 @@ def _freeze(limits: TyreLimits) -> None:
 
 def _disk_path(key) -> Path | None:
     """Where the tables of ``key`` are kept on disk, or None when the disk cache is off."""
-    setting = os.environ.get(CACHE_ENV)
-    if setting == "off":
+    folder = cache_folder("tyre_limits")
+    if folder is None:
         return None
-    if setting:
-        folder = Path(setting).expanduser()
-    else:
-        base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-        folder = base / "fsae_mbs" / "tyre_limits"
     text = repr((key, _code_hash(), np.__version__))
     return folder / (hashlib.sha256(text.encode()).hexdigest()[:32] + ".npz")
 

@@ -31,6 +31,8 @@ from pathlib import Path
 
 import casadi as ca
 
+from fsae_mbs._cache import cache_folder
+
 #: Compiler flags: -O1 compiles the FSAE car's functions in about 6 s and runs them
 #: within 15 % of -O2, which takes 9 s.
 FLAGS = ("-O1", "-shared", "-fPIC")
@@ -38,17 +40,6 @@ COMPILE_TIMEOUT_S = 600.0
 #: Libraries kept in the cache (the most recently built): every set-up is a new library,
 #: since the car's numbers are constants in the code (about 0.3 MB each for an FSAE car).
 MAX_LIBRARIES = 64
-
-
-def cache_dir() -> Path | None:
-    """Where compiled libraries are kept (None: the cache is off)."""
-    setting = os.environ.get("FSAE_MBS_CACHE")
-    if setting == "off":
-        return None
-    if setting:
-        return Path(setting).expanduser()
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "fsae_mbs" / "ocp"
 
 
 def compiler() -> str | None:
@@ -80,7 +71,7 @@ def compiled(functions: list[ca.Function], prefix: str = "fsae_mbs") -> list[ca.
     source = generator.dump()
     cc = compiler()
     key = hashlib.sha256("\n".join((source, ca.__version__, *FLAGS)).encode()).hexdigest()
-    folder = cache_dir()
+    folder = cache_folder("ocp")
     scratch = None if folder else tempfile.TemporaryDirectory(prefix="fsae_mbs_")
     library = Path(folder or scratch.name) / f"{prefix}_{key[:20]}.so"
     try:

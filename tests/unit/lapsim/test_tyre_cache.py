@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from fsae_mbs import load_vehicle
+from fsae_mbs._cache import CACHE_ENV
 from fsae_mbs.lapsim import tyre_limits
 from fsae_mbs.lapsim.tyre_limits import TyreLimits, cached_tyre_limits, tyre_fingerprint
 from fsae_mbs.tyre import Pac2002Tyre
@@ -27,7 +28,7 @@ def tyre():
 def fresh_cache(monkeypatch, tmp_path):
     """An empty memory cache and a disk cache in a temporary folder."""
     monkeypatch.setattr(tyre_limits, "_CACHE", type(tyre_limits._CACHE)())
-    monkeypatch.setenv(tyre_limits.CACHE_ENV, str(tmp_path))
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path))
     return tmp_path
 
 
@@ -62,7 +63,7 @@ def test_tables_on_disk_are_the_built_ones(tyre, fresh_cache, monkeypatch):
 
 
 def test_disk_cache_can_be_switched_off(tyre, fresh_cache, monkeypatch):
-    monkeypatch.setenv(tyre_limits.CACHE_ENV, "off")
+    monkeypatch.setenv(CACHE_ENV, "off")
     cached_tyre_limits(tyre, 70e3, MAX_LOAD_N)
     assert not list(fresh_cache.glob("*.npz"))
 
