@@ -682,7 +682,6 @@ class MinimumLapTimeProblem:
             {"x": y, "f": -speed / 10.0, "g": g},
             {
                 "print_time": False,
-                "calc_lam_p": False,
                 "ipopt.print_level": 0,
                 "ipopt.sb": "yes",
                 "ipopt.tol": 1e-10,
