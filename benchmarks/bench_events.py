@@ -136,11 +136,11 @@ def compare(old_tree, names, quick, repeats):
 
 
 def main() -> None:
-    from fsae_mbs.events import EVENT_ORDER
+    from fsae_mbs.events.registry import FSAE_NAMES
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--events", nargs="*", default=list(EVENT_ORDER))
+    parser.add_argument("--events", nargs="*", default=list(FSAE_NAMES))
     parser.add_argument("--out", default=None, help="keep the outputs here")
     parser.add_argument("--against", type=Path, help="tree of the old code to compare with")
     parser.add_argument("--repeats", type=int, default=3)

@@ -207,10 +207,12 @@ def main(argv=None):
     print(f"full model, reference car, {COMMON['end_time_s']:g} s straight then steady turn\n")
     defaults = SimulationSettings(**COMMON)
     repeats = 1 if args.quick else args.repeats
-    result = measure(vehicle, "default (2 ms, rel 1e-4, EigenSparse)", defaults, repeats)
+    label = f"default ({defaults.step_s * 1e3:g} ms, rel 1e-4, EigenSparse)"
+    result = measure(vehicle, label, defaults, repeats)
     if not args.quick:
         variants = {
-            "h = 1 ms": dict(step_s=0.001),
+            "h = 2 ms": dict(step_s=0.002),
+            "h = 2.5 ms": dict(step_s=0.0025),
             "relative Newton tolerance 1e-6": dict(newton_relative_tolerance=1e-6),
             "relative Newton tolerance 1e-5": dict(newton_relative_tolerance=1e-5),
             "EigenDense": dict(linear_solver="eigen_dense"),

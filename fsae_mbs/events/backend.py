@@ -86,8 +86,11 @@ class FullModelBackend:
         from fsae_mbs.mbs import Simulation
 
         settings = self.simulation_settings(event, end_time_s)
-        if output_interval_s is not None:
-            settings = settings.replace(output_interval_s=output_interval_s)
+        if output_interval_s is not None:  # recording finer than the step integrates finer
+            settings = settings.replace(
+                output_interval_s=output_interval_s,
+                step_s=min(settings.step_s, output_interval_s),
+            )
         start = time.perf_counter()
         error, result = None, None
         try:

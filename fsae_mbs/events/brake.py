@@ -37,8 +37,10 @@ from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
 
 NAME = "brake"
-#: Recording interval of the brake test's model channels (wheel lock times), s.
-LOCK_RESOLUTION_S = 0.001
+#: Recording interval of the brake test's model channels (wheel lock times), s: the
+#: model's step (recording finer makes the backend integrate finer: at 1 ms the lock
+#: delay after the brake goes on is the same 0.385 s, at five times the cost).
+LOCK_RESOLUTION_S = 0.005
 
 
 @dataclass(frozen=True)

@@ -27,11 +27,19 @@ Topology (one suspension degree of freedom per corner plus wheel spin; docs/proc
   an open differential constraint ``2 carrier = left + right``, a spool ``left = right``;
 - tyre: forces and moments computed once per step at the contact point (in the
   simulation's pre-step function) and applied to the upright as force and moment about
-  the wheel centre; the axial moment goes to the wheel's spin coordinate. Two linear
+  the wheel centre, in the upright's axes, so that they turn with it during the step (a
+  load fixed in the ground frame lags the car's yaw by a step: an error of order h in
+  every steady turn); the axial moment goes to the wheel's spin coordinate. Two linear
   elements carry the stiff parts of the change within the step implicitly (their value at
   the step start is taken off the explicit load): a spring-damper along the road normal
   (re-centred every step) for the vertical force, and a damper on the wheel spin for the
-  tyre's low-speed damping (explicitly it would be unstable at rest for h > 1 ms).
+  change of Fx with the spin (the slip velocity ``v_sx = V_cx - Omega R_e``): the spin's
+  small inertia makes that mode stiff (time constant about 3 ms at speed; at walking
+  pace the carcass spring against the spin inertia rings at about 30 Hz), and
+  explicitly it rings for h >= 2 ms. The slip velocity's other part, the contact
+  point's speed, moves with the car's large mass and is predicted explicitly (see
+  :mod:`fsae_mbs.mbs.runtime`). The aerodynamic and driveline loads on the chassis are
+  in its axes too.
 
 Steering: the inner tie-rod points of the steered corners sit on a rack body on a prismatic
 joint along the chassis y axis. Its travel relative to the chassis is a coordinate held
@@ -299,8 +307,12 @@ class _Builder:
         chassis = model.masses.chassis
         model.chassis_node, model.chassis_body = self.rigid_body(chassis, "chassis")
         com = self.rigid_marker(model.chassis_body, chassis.centre_m, chassis.centre_m)
-        model.chassis_force = self.mbs.AddLoad(items.LoadForceVector(markerNumber=com))
-        model.chassis_torque = self.mbs.AddLoad(items.LoadTorqueVector(markerNumber=com))
+        model.chassis_force = self.mbs.AddLoad(
+            items.LoadForceVector(markerNumber=com, bodyFixed=True)
+        )
+        model.chassis_torque = self.mbs.AddLoad(
+            items.LoadTorqueVector(markerNumber=com, bodyFixed=True)
+        )
         self.build_rack()
         self.build_driveline()
         for item in model.corners:
@@ -382,8 +394,8 @@ class _Builder:
         """Loads for the tyre forces and the linear spring along the road normal."""
         mbs = self.mbs
         m_wc = self.rigid_marker(item.upright_body, upright.centre_m, upright.centre_m)
-        item.upright_force = mbs.AddLoad(items.LoadForceVector(markerNumber=m_wc))
-        item.upright_torque = mbs.AddLoad(items.LoadTorqueVector(markerNumber=m_wc))
+        item.upright_force = mbs.AddLoad(items.LoadForceVector(markerNumber=m_wc, bodyFixed=True))
+        item.upright_torque = mbs.AddLoad(items.LoadTorqueVector(markerNumber=m_wc, bodyFixed=True))
         m_ground = mbs.AddMarker(items.MarkerBodyPosition(bodyNumber=self.ground))
         item.tyre_spring = mbs.AddObject(
             items.ObjectConnectorCartesianSpringDamper(
@@ -419,7 +431,8 @@ class _Builder:
         mbs = self.mbs
         item.spin_marker = self.model.drive_markers[item.index]
         item.spin_load = mbs.AddLoad(items.LoadCoordinate(markerNumber=item.spin_marker, load=0.0))
-        # the tyre's low-speed damping of the wheel spin, linearised each step (implicit)
+        # the tyre's Fx response to the wheel spin within the step, linearised each step
+        # (implicit: the spin-slip mode is stiff)
         item.spin_damper = mbs.AddObject(
             items.ObjectConnectorCoordinateSpringDamper(
                 markerNumbers=[self.ground_coordinate, item.spin_marker], damping=0.0

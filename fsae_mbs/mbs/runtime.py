@@ -110,6 +110,17 @@ def channel_names() -> list[str]:
 CHANNELS = tuple(channel_names())
 
 
+def _to_body(rot, g) -> list[float]:
+    """Ground-frame vector ``g`` in the axes of the body of rotation ``rot`` (row-major,
+    body to ground): ``R^T g``, for the body-fixed loads."""
+    g0, g1, g2 = g
+    return [
+        rot[0] * g0 + rot[3] * g1 + rot[6] * g2,
+        rot[1] * g0 + rot[4] * g1 + rot[7] * g2,
+        rot[2] * g0 + rot[5] * g1 + rot[8] * g2,
+    ]
+
+
 def four_slope_force(damper, v: float) -> float:
     """Scalar four-slope damper force (docs/procedures.md), N, rebound (extension) positive."""
     v0r, v0b = damper.knee_rebound_m_per_s, -damper.knee_bump_m_per_s
@@ -312,13 +323,10 @@ class ModelRuntime:
             mz = moment[2] - gyro * (wx * e[1] - wy * e[0]) + brake * e[2]
             damping = self._tyre_linearisation(i, record, n)
             mbs.SetObjectParameter(item.tyre_spring, "offset", pos)
-            mbs.SetLoadParameter(
-                item.upright_force,
-                "loadVector",
-                [force[0] + damping[0] * vel[0], force[1] + damping[1] * vel[1],
-                 force[2] + damping[2] * vel[2]],
-            )  # fmt: skip
-            mbs.SetLoadParameter(item.upright_torque, "loadVector", [mx, my, mz])
+            total = (force[0] + damping[0] * vel[0], force[1] + damping[1] * vel[1],
+                     force[2] + damping[2] * vel[2])  # fmt: skip
+            mbs.SetLoadParameter(item.upright_force, "loadVector", _to_body(rot, total))
+            mbs.SetLoadParameter(item.upright_torque, "loadVector", _to_body(rot, (mx, my, mz)))
             spin_damping = record[17]
             if spin_damping != self._spin_damping[i]:
                 self._spin_damping[i] = spin_damping
@@ -343,8 +351,11 @@ class ModelRuntime:
             yc = self.chassis_axes[1]
             gyro = self._rotor_gyroscopic(yc)
             torque = [torque[k] + about_y * yc[k] + gyro[k] for k in range(3)]
-        self.mbs.SetLoadParameter(self.model.chassis_force, "loadVector", list(self.aero_force))
-        self.mbs.SetLoadParameter(self.model.chassis_torque, "loadVector", torque)
+        rot = self.state[0][2]
+        self.mbs.SetLoadParameter(
+            self.model.chassis_force, "loadVector", _to_body(rot, self.aero_force)
+        )
+        self.mbs.SetLoadParameter(self.model.chassis_torque, "loadVector", _to_body(rot, torque))
 
     def commit(self, t: float) -> None:
         """The step that ended at ``t`` was accepted: keep slip states and filters."""

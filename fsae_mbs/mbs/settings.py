@@ -4,16 +4,17 @@ Units SI (s, m/s); frame of the road: see :mod:`fsae_mbs.mbs.road`.
 
 The solver defaults were chosen by measurement (``benchmarks/bench_mbs.py`` and the
 step-size convergence test ``tests/integration/mbs/test_convergence.py``): implicit
-generalized-alpha, h = 2 ms, modified Newton with relative tolerance 1e-4 (Jacobian renewed
+generalized-alpha, h = 5 ms, modified Newton with relative tolerance 1e-4 (Jacobian renewed
 when an iteration shrinks the residual by less than 10x: simulation.py), Eigen sparse LU.
 Tolerance 1e-4 takes 13 % fewer Newton iterations than 1e-5 and changes the convergence
 test's manoeuvre by at most a ninth of the step-halving tolerance; 1e-3 fails the
-acceleration tolerance. Larger steps were measured and refused: at 3 ms the wheel-spin
-mode (explicit tyre Fx on the spin, time constant about 3 ms at 15 m/s) rings at speed;
-at 2.5 ms the test's histories reach its tolerance against 1 ms, and the Ackermann
-event's 4 km/h circle no longer settles within its 40 s. Carrying Fx's spin response
-implicitly on the spin damper cures the ringing up to 4 ms but, without the matching
-force on the upright, slows the traction-limited acceleration run by 0.9 % at 10/3 ms.
+acceleration tolerance. Two model choices let the step grow from 2 ms: the tyre loads
+act in the upright's axes (fixed in the ground frame they lagged the car's yaw by a
+step, an error of order h in every turn: 0.9 % of side slip at 4 ms), and the wheel spin
+takes the tyre's Fx slope implicitly (explicitly the spin mode, time constant about 3 ms
+at speed, rang at 3 ms, and at walking pace the carcass against the spin inertia rang
+at any step). Halving 5 ms changes the test's end values by at most 0.14 % and its
+histories by at most 0.8 % of their range.
 """
 
 from __future__ import annotations
@@ -82,7 +83,7 @@ class SimulationSettings:
         ends the run with SimulationError, m.
     """
 
-    step_s: float = 0.002
+    step_s: float = 0.005
     end_time_s: float = 10.0
     output_interval_s: float = 0.01
     driver_interval_s: float | None = None

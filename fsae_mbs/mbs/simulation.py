@@ -176,7 +176,10 @@ class Simulation:
         ti.discontinuous.maxIterations = 1
         alpha = ti.generalizedAlpha
         alpha.spectralRadius = s.spectral_radius
-        alpha.computeInitialAccelerations = True
+        # zero: a run starts from rest or steady running. Computed, they left out the
+        # loads the pre-step function sets and started the run with a jolt (rear normal
+        # load +100 N within 10 ms at h = 5 ms, +20 N at 1 ms; none when zero)
+        alpha.computeInitialAccelerations = False
         solver = {
             "eigen_sparse": exu.LinearSolverType.EigenSparse,
             "eigen_dense": exu.LinearSolverType.EigenDense,

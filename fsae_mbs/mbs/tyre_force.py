@@ -23,6 +23,14 @@ Slip: contact-point velocity relative to the road surface, the wheel's spin rela
 its upright and the effective rolling radius give ``(vx, v_sx, v_sy)``; the tyre package's
 contact-patch relaxation with low-speed damping (:func:`fsae_mbs.tyre.advance_slip_state`,
 exact over the step) gives the transient slips fed to the scalar PAC2002 forces.
+
+Implicit spin (docs/model.md, Tyre coupling and the integration step): within the step
+``dFx = -c dv_sx`` (``c`` the step force's slope in the slip velocity). Its spin part,
+``c R_e dOmega``, is stiff (the spin inertia is small) and goes to the wheel spin as a
+damper ``d = R_l R_e c`` (``record`` field ``spin_damping``, N m s) taken implicitly by
+the integrator; the contact speed's part, ``-c dV_cx``, moves with the car's mass and
+is predicted from the last step's change into the axial moment. The deflection the next
+step starts from is moved by the slip-velocity change the step took implicitly.
 """
 
 from __future__ import annotations
@@ -31,12 +39,35 @@ import math
 
 from fsae_mbs.tyre.transient import (
     DEFAULT_LOW_SPEED_DAMPING_S,
+    MIN_RELAXATION_LENGTH_M,
     advance_slip_state,
     low_speed_time_constant,
 )
 
 #: Below this loaded-radius cosine (wheel plane nearly parallel to the road) no contact.
 _MIN_COS = 0.2
+#: Slip-ratio step of the finite difference that gives the tangent slope dFx/dkappa.
+_SLOPE_STEP = 1e-4
+
+
+def _slip_damping(tyre, fz, vx, sigma, response, slope) -> float:
+    """``-dFx/dv_sx`` of the step's force, N s/m: what the slip damper carries implicitly.
+
+    Over the step the patch deflection answers the slip velocity ``v_sx`` by ``du =
+    -response dv_sx`` (:func:`_response`, s), the low-speed damping adds ``-tau dv_sx``,
+    and ``kappa' = u / sigma`` (``sigma`` the relaxation length, m). The deflection part
+    acts through the tyre's tangent slope ``dFx/dkappa`` (N, floored at 0: beyond the
+    peak the force falls, and the damper rests), the low-speed part through the slip
+    stiffness at kappa = 0, as the low-speed model defines it.
+    """
+    tau = low_speed_time_constant(vx, tyre.vxlow, DEFAULT_LOW_SPEED_DAMPING_S)
+    return (max(slope, 0.0) * response + tyre.slip_stiffness(fz) * tau) / sigma
+
+
+def _response(rate: float, dt: float) -> float:
+    """Change over ``dt`` (s) of ``dx/dt = w - rate x`` per unit of ``w``, s (``rate``,
+    1/s, as ``advance_slip_state`` relaxes the deflections)."""
+    return dt if rate * dt < 1e-9 else -math.expm1(-rate * dt) / rate
 
 
 class WheelTyre:
@@ -44,9 +75,10 @@ class WheelTyre:
 
     The per-step functions are those of the tyre's scalar path,
     :class:`fsae_mbs.tyre.OperatingPoint` (``tyre.operating_point(pressure_pa)``), bound
-    here as attributes: ``forces``, ``relaxation_lengths``, ``vertical_force(rho,
-    rho_dot)``, ``vertical_stiffness(rho)``, ``deflection(fz)``, ``rolling_radius(fz,
-    omega)`` and ``slip_stiffness(fz)`` (see there for units). MF 5.2 and MF 6.1 files.
+    here as attributes: ``forces``, ``longitudinal_force``, ``relaxation_lengths``,
+    ``vertical_force(rho, rho_dot)``, ``vertical_stiffness(rho)``, ``deflection(fz)``,
+    ``rolling_radius(fz, omega)`` and ``slip_stiffness(fz)`` (see there for units). MF 5.2
+    and MF 6.1 files.
 
     Parameters
     ----------
@@ -64,6 +96,7 @@ class WheelTyre:
     def __init__(self, tyre, pressure_pa: float):
         point = tyre.operating_point(pressure_pa)
         self.forces = point.forces
+        self.longitudinal_force = point.longitudinal_force
         self.relaxation_lengths = point.relaxation_lengths
         self.vertical_force = point.vertical_force
         self.vertical_stiffness = point.vertical_stiffness
@@ -84,6 +117,7 @@ class WheelContact:
 
     __slots__ = (
         "tyre", "road", "u", "v", "u_next", "v_next", "contact_xy", "contact_xy_next",
+        "implicit", "implicit_next",
     )  # fmt: skip
 
     def __init__(self, tyre: WheelTyre, road):
@@ -93,11 +127,34 @@ class WheelContact:
         self.u_next = self.v_next = 0.0
         self.contact_xy = None
         self.contact_xy_next = None
+        self.implicit = self.implicit_next = None
 
     def commit(self) -> None:
         """Accept the state of the last evaluation (the step it started was accepted)."""
         self.u, self.v = self.u_next, self.v_next
         self.contact_xy = self.contact_xy_next
+        self.implicit = self.implicit_next
+
+    def _start_deflection(self, v_sx: float) -> float:
+        """Longitudinal deflection at the step start, m, as the last step's force had it.
+
+        That step's force took the slip velocity at its end implicitly (the spin's
+        damper); its deflection was advanced with the one at its start. The change in
+        between, now known, moves the deflection as it moved the force: ``-response
+        dv_sx``.
+        """
+        if self.implicit is None:
+            return self.u
+        response, v_sx_start, _, _ = self.implicit
+        return self.u - response * (v_sx - v_sx_start)
+
+    def _predicted_speed_change(self, vx: float, dt: float) -> float:
+        """Change of the contact point's speed V_cx over the coming step, m/s: the last
+        step's, scaled to this step's length."""
+        if self.implicit is None:
+            return 0.0
+        _, _, vx_start, dt_last = self.implicit
+        return (vx - vx_start) * dt / dt_last
 
     def evaluate(self, t, dt, centre, velocity, rotation, omega, spin_axis_local, spin_rel):
         """Contact and tyre forces at the state of the step start.
@@ -125,9 +182,11 @@ class WheelContact:
         tuple
             ``(force, moment, axial_moment, spin_axis, normal, record)``: force (3) at
             the wheel centre and moment (3) about it on the upright, N and N m (axial
-            part removed); the axial moment on the wheel spin, N m; the spin axis and the
-            road normal (ground frame); and ``record``, the per-wheel quantities of the
-            result channels (see :data:`RECORD_FIELDS`).
+            part removed); the axial moment on the wheel spin, N m, with the predicted
+            change of Fx within the step (see the module doc); the spin axis and the road
+            normal (ground frame); and ``record``, the per-wheel quantities of the result
+            channels (see :data:`RECORD_FIELDS`), ``spin_damping`` (N m s) the damper the
+            spin takes implicitly.
         """
         cx, cy, cz = centre
         r = rotation
@@ -168,20 +227,31 @@ class WheelContact:
         vsx = vx - spin_rel * re
         if fz > 0.0:
             sigma_kappa, sigma_alpha = tyre.relaxation_lengths(fz, gamma)
+            sigma = max(sigma_kappa, MIN_RELAXATION_LENGTH_M)
+            response = _response(abs(vx) / sigma, dt)
             state = advance_slip_state(
-                self.u, self.v, vx, vsx, vsy, dt, sigma_kappa, sigma_alpha, tyre.vxlow
-            )
+                self._start_deflection(vsx), self.v, vx, vsx, vsy, dt, sigma_kappa,
+                sigma_alpha, tyre.vxlow,
+            )  # fmt: skip
             self.u_next, self.v_next = state.u, state.v
+            self.implicit_next = (response, vsx, vx, dt)
             kappa, alpha = state.kappa, state.alpha
             fx, fy, mz, mx, my = tyre.forces(fz, kappa, alpha, gamma, vx)
-            # d(spin torque)/d(spin) of the low-speed damping term (taken implicitly)
-            tau = low_speed_time_constant(vx, tyre.vxlow, DEFAULT_LOW_SPEED_DAMPING_S)
-            spin_damping = loaded * re * tyre.slip_stiffness(fz) * tau / max(sigma_kappa, 1e-3)
+            shifted = tyre.longitudinal_force(fz, kappa + _SLOPE_STEP, alpha, gamma, vx)
+            slip_damping = _slip_damping(
+                tyre, fz, vx, sigma, response, (shifted - fx) / _SLOPE_STEP
+            )
         else:  # airborne: the patch relaxes to zero deflection
             self.u_next = self.v_next = 0.0
+            self.implicit_next = None
             kappa = alpha = 0.0
             fx = fy = mz = mx = my = 0.0
-            spin_damping = 0.0
+            slip_damping = 0.0
+        # dFx = -c (dV_cx - R_e dOmega) within the step: the spin part implicitly (the
+        # damper on the spin, d = R_l R_e c), the contact speed's part predicted from the
+        # last step's change (it moves with the car's mass: not stiff)
+        spin_damping = loaded * re * slip_damping
+        speed_change = self._predicted_speed_change(vx, dt)
         fgx = fx * xx + fy * yx + fz * nx
         fgy = fx * xy_ + fy * yy + fz * ny
         fgz = fx * xz + fy * yz + fz * nz
@@ -190,6 +260,7 @@ class WheelContact:
         mgz = ox * fgy - oy * fgx + mx * xz + my * yz + mz * nz
         axial = mgx * ex + mgy * ey + mgz * ez
         moment = (mgx - axial * ex, mgy - axial * ey, mgz - axial * ez)
+        axial += loaded * slip_damping * speed_change
         record = (
             fx,
             fy,

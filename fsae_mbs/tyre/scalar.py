@@ -49,7 +49,8 @@ def vertical_q_fz1(c: dict) -> float:
 
 
 def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
-    """Return ``forces(fz, kappa, alpha, gamma, vx) -> (fx, fy, mz, mx, my)``."""
+    """Return ``forces(fz, kappa, alpha, gamma, vx) -> (fx, fy, mz, mx, my)`` and
+    ``longitudinal_force(fz, kappa, alpha, gamma, vx) -> fx`` (the same fx, alone)."""
     atan, sin, cos, tan, exp, sqrt = math.atan, math.sin, math.cos, math.tan, math.exp, math.sqrt
     fz0, fz0p, dpi, r0, fzmin, fzmax = _load_constants(c, pressure)
     nompres = c["NOMPRES"]
@@ -156,7 +157,8 @@ def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
         fy0 = dy * sin(cy * atan(bx - ey * (bx - atan(bx)))) + svy
         return fy0, muy, kya, shy, svy, by
 
-    def forces(fz, kappa, alpha, gamma, vx):
+    def prepare(fz, kappa, alpha, gamma, vx):
+        """Inputs as the equations take them: loads limited, backward running turned."""
         if not (
             -_INF < fz < _INF
             and -_INF < kappa < _INF
@@ -176,9 +178,10 @@ def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
         alpha *= side
         alpha = alpmin if alpha < alpmin else (alpmax if alpha > alpmax else alpha)
         gamma *= side
-        dfz = (fz - fz0p) / fz0p
-        alpha_s = tan(alpha)
-        gamma_s = sin(gamma)
+        return fz, unload, direction, kappa, alpha, gamma, vx, (fz - fz0p) / fz0p
+
+    def longitudinal(fz, dfz, kappa, alpha_s, gamma, gamma_s):
+        """Combined-slip Fx (before the load and direction factors) and Kxk."""
         # pure longitudinal
         gamma_x = gamma * lgax
         mux = (pdx1 + pdx2 * dfz) * mux_p * (1.0 - pdx3 * gamma_x * gamma_x)
@@ -192,10 +195,7 @@ def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
             ex = 1.0
         b = bx * kappa_x
         fx0 = dx * sin(cx * atan(b - ex * (b - atan(b)))) + fz * (pvx1 + pvx2 * dfz) * svx_l
-        # pure lateral
-        gamma_y = gamma_s * lgay
-        fy0, muy, kya, shy, svy, by = fy_pure(fz, dfz, alpha_s, gamma_y)
-        # combined longitudinal
+        # combined
         bxa = (rbx1 + rbx3 * gamma_s * gamma_s) * cos(atan(rbx2 * kappa)) * lxal
         exa = rex1 + rex2 * dfz
         if exa > 1.0:
@@ -203,7 +203,22 @@ def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
         b = bxa * rhx1
         g0 = cos(rcx1 * atan(b - exa * (b - atan(b))))
         b = bxa * (alpha_s + rhx1)
-        fx = cos(rcx1 * atan(b - exa * (b - atan(b)))) / g0 * fx0
+        return cos(rcx1 * atan(b - exa * (b - atan(b)))) / g0 * fx0, kxk
+
+    def longitudinal_force(fz, kappa, alpha, gamma, vx):
+        """Fx alone, N, as :func:`forces` gives it (for its slope in kappa)."""
+        fz, unload, direction, kappa, alpha, gamma, vx, dfz = prepare(fz, kappa, alpha, gamma, vx)
+        fx, _ = longitudinal(fz, dfz, kappa, tan(alpha), gamma, sin(gamma))
+        return fx * direction * unload
+
+    def forces(fz, kappa, alpha, gamma, vx):
+        fz, unload, direction, kappa, alpha, gamma, vx, dfz = prepare(fz, kappa, alpha, gamma, vx)
+        alpha_s = tan(alpha)
+        gamma_s = sin(gamma)
+        fx, kxk = longitudinal(fz, dfz, kappa, alpha_s, gamma, gamma_s)
+        # pure lateral
+        gamma_y = gamma_s * lgay
+        fy0, muy, kya, shy, svy, by = fy_pure(fz, dfz, alpha_s, gamma_y)
         # combined lateral
         dvyk = muy * fz * (rvy1 + rvy2 * dfz + rvy3 * gamma_y) * cos(atan(rvy4 * alpha_s))
         svyk = dvyk * sin(rvy5 * atan(rvy6 * kappa)) * lvyka
@@ -293,7 +308,7 @@ def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
         along = direction * unload
         return fx * along, fy * along * side, mz * side * unload, mx * along * side, my * along
 
-    return forces
+    return forces, longitudinal_force
 
 
 def _reject(*values: float) -> None:
@@ -328,6 +343,9 @@ class OperatingPoint:
     forces : callable
         ``forces(fz, kappa, alpha, gamma, vx) -> (fx, fy, mz, mx, my)``: one wheel,
         SI, ISO-W, floats in and out; NaN input raises InputError.
+    longitudinal_force : callable
+        ``longitudinal_force(fz, kappa, alpha, gamma, vx) -> fx``: the same fx alone, at
+        about a third of the cost (for its slope in kappa).
     pressure : float
         The bound pressure, Pa.
     unloaded_radius : float
@@ -340,7 +358,7 @@ class OperatingPoint:
         self.pressure = pressure
         self._c = coefficients
         self._mf61 = mf61
-        self.forces = _build_forces(coefficients, mf61, pressure, mirrored)
+        self.forces, self.longitudinal_force = _build_forces(coefficients, mf61, pressure, mirrored)
         self._relaxation = _build_relaxation(coefficients, mf61, pressure)
         self._bind_vertical(coefficients, pressure)
 

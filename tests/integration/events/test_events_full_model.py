@@ -6,7 +6,8 @@
 - acceleration: the photocell time matches the driver's trace, up-shifts at the shift speed;
 - skidpad: lateral acceleration = v^2 / R of the driving line;
 - Ackermann: tau_s = l / R / steering-wheel angle agrees with the model's own road-wheel
-  angles (steer_fl/fr_deg channels) and the assumed ratio of about 0.18 (docs/fsae_reference.md);
+  angles (steer_fl/fr_deg channels) once the differential's preload is taken off, and
+  with the assumed ratio of about 0.18 (docs/fsae_reference.md);
 - step steer: K_us = slope - l g / v^2 of its own points (tau_s x steering-wheel angle),
   and the road-wheel channels' K_us beside it.
 """
@@ -98,10 +99,18 @@ def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle):
 
 
 def test_ackermann_steering_ratio(vehicle):
+    """At 4 km/h the road wheels steer l / R, the kinematic angle (tau_s from it and the
+    measured road-wheel ratio agree to 1 %), except for what the limited-slip
+    differential's preload asks: on the circle it holds the rear wheels together, and the
+    front tyres need a slip angle against the yaw moment of the rears' Fx difference
+    (measured: 0.06 deg more steer with the car's 20 N m preload, none without)."""
     summary = run_event("ackermann", vehicle, quick=True).summary
     assert summary["passed"], summary["reason"]
-    assert summary["tau_s"] == pytest.approx(summary["tau_s_measured"], rel=0.03)
     assert summary["tau_s"] == pytest.approx(0.18, rel=0.1)  # assumed steering: about 0.18
+    assert summary["tau_s_measured"] > summary["tau_s"]
+    free = dataclasses.replace(vehicle.powertrain, differential_preload_nm=0.0)
+    summary = run_event("ackermann", dataclasses.replace(vehicle, powertrain=free), quick=True)
+    assert summary.summary["tau_s"] == pytest.approx(summary.summary["tau_s_measured"], rel=0.01)
 
 
 def test_step_steer_k_us_is_its_slope_minus_l_g_over_v2(vehicle):

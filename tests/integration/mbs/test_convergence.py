@@ -3,10 +3,11 @@
 The reference manoeuvre: 15 m/s in second gear, throttle and steering ramped from 0.5 s to
 1.5 s (to 0.4 rad at the steering wheel: about 1.1 g), held to 3 s. The throttle, 0.26 to
 0.52, gives the drive torque that 0.2 to 0.4 gave with the engine before its calibration
-(torque level x 0.765, docs/calibration.md). Stated tolerance
-(settings.py): halving h = 2 ms changes every end value by less than 0.5 % and no time
-history (after the first 0.2 s) by more than 1 % of its range, accelerations 3 %
-(measured: end values <= 0.3 %, histories <= 0.7 %, lateral acceleration 2 %).
+(torque level x 0.765, docs/calibration.md). Stated tolerance (settings.py): halving
+the default h = 5 ms changes every end value by less than 0.5 % and no time history
+(after the first 0.2 s) by more than 1 % of its range, accelerations 3 % (measured: end
+values <= 0.14 %, histories <= 0.8 %, lateral acceleration 0.65 %; at the old 2 ms, with
+ground-fixed tyre loads, the side slip's end value moved 0.46 %).
 """
 
 from __future__ import annotations

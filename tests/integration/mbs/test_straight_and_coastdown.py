@@ -67,3 +67,20 @@ def test_coast_down_follows_road_load(reference_vehicle):
     assert result.final("engine_speed_rpm") == pytest.approx(
         car.powertrain.idle_speed_rpm, rel=0.02
     )
+
+
+def test_walking_pace_coast_does_not_ring(reference_vehicle):
+    """At 4 km/h the tyre carcass spring against the wheel's spin inertia is a lightly
+    damped mode of about 30 Hz; carried explicitly from step to step it grew into a limit
+    cycle of Fx = +-1200 N on every wheel (the Ackermann event's 4 km/h circle, before the
+    spin took the tyre's slope implicitly). Coasting, each tyre carries its rolling
+    resistance only, QSY1 Fz R0 / R_e: about 7 N."""
+    driver = OpenLoopDriver(throttle=0.0, clutch=1.0, gear=0)
+    settings = SimulationSettings(end_time_s=3.0, initial_speed_m_per_s=1.1, initial_gear=0)
+    result = Simulation(reference_vehicle, driver, settings).run()
+    late = result["time_s"] > 0.5
+    for code in ("fl", "fr", "rl", "rr"):
+        fx = result[f"fx_{code}_n"][late]
+        assert np.max(np.abs(fx)) < 15.0, code
+        assert np.ptp(result[f"slip_ratio_{code}"][late]) < 0.01, code
+    assert result.final("speed_m_per_s") > 0.5  # still rolling

@@ -117,3 +117,42 @@ def test_lateral_force_acts_at_the_contact_point(tyre):
     # about the wheel centre: r = (0, 0, -R_l), so Mx = R_l Fy (+ the tyre's own Mx)
     assert moment[0] == pytest.approx(loaded * force[1] + mx_tyre, rel=1e-9)
     assert axial == pytest.approx(-loaded * force[0] + record[FIELD["my"]], rel=1e-9, abs=1e-9)
+
+
+def _rolling(contact, spin, steps=1, dt=0.005):
+    """Steps at 15 m/s with the wheel at ``spin``; the record of the last one."""
+    for _ in range(steps):
+        *_, record = contact.evaluate(0.0, dt, [0.0, 0.5, 0.232], [15.0, 0.0, 0.0], IDENTITY,
+                                      (0.0, 0.0, 0.0), (0.0, 1.0, 0.0), spin)  # fmt: skip
+        contact.commit()
+    return record
+
+
+def test_spin_damping_is_the_step_force_slope_in_the_spin(tyre):
+    """``spin_damping`` is what the spin's damper carries implicitly: R_l dFx/dOmega of
+    the step's force from a given start deflection (here against a finite difference of
+    two first steps; R_e's own small change with Omega is the difference)."""
+    free = 15.0 / 0.2312
+    delta = 1e-4
+    records = [
+        _rolling(WheelContact(WheelTyre(tyre, 70e3), FlatRoad()), free * 1.04 + d, dt=0.05)
+        for d in (0.0, delta)
+    ]
+    low, high = records
+    assert 0.02 < low[FIELD["kappa"]] < 0.06  # driving, in the linear range
+    slope = low[FIELD["loaded_radius"]] * (high[FIELD["fx"]] - low[FIELD["fx"]]) / delta
+    assert low[FIELD["spin_damping"]] > 0.0
+    assert low[FIELD["spin_damping"]] == pytest.approx(slope, rel=0.01)
+
+
+def test_a_step_carries_its_deflection_with_the_slip_at_its_end(tyre):
+    """The step's force took the end-of-step slip velocity implicitly; the deflection the
+    next step starts from does too, so a wheel that reached a spin in the last step
+    behaves as if it had had that spin all through it."""
+    free = 15.0 / 0.2312
+    jumped, steady = (WheelContact(WheelTyre(tyre, 70e3), FlatRoad()) for _ in range(2))
+    _rolling(jumped, free)
+    _rolling(steady, free * 1.03)
+    assert _rolling(jumped, free * 1.03)[FIELD["kappa"]] == pytest.approx(
+        _rolling(steady, free * 1.03)[FIELD["kappa"]], rel=1e-9
+    )

@@ -49,6 +49,16 @@ def test_mf61_tyre_paths_agree_including_mirroring(mf61):
     _compare(mf61.for_side("right"))
 
 
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_longitudinal_force_is_the_fx_of_forces(mf61, fsae, side):
+    """The slope's cheap path gives the same Fx as the full evaluation, bit for bit."""
+    for tyre in (fsae, mf61.for_side(side)):
+        point = tyre.operating_point()
+        for args in zip(*_random_inputs(tyre), strict=True):
+            args = tuple(float(a) for a in args)
+            assert point.longitudinal_force(*args) == point.forces(*args)[0], args
+
+
 def test_operating_points_are_cached_per_pressure(fsae):
     assert fsae.operating_point(80e3) is fsae.operating_point(80e3)
     assert fsae.operating_point(80e3) is not fsae.operating_point(90e3)
