@@ -315,9 +315,7 @@ class Simulation:
             engine_speed_rpm=runtime.spins[CRANK] / RPM,
             gear=runtime.gear,
             inputs=runtime.inputs,
-            channels=_LazyChannels(
-                lambda: dict(zip(CHANNELS, runtime.channel_values(t), strict=True))
-            ),
+            channels=_LazyChannels(lambda: dict(zip(CHANNELS, self._row_at(t), strict=True))),
         )
         inputs = self.driver.synchronize(state)
         if not isinstance(inputs, DriverInputs):
@@ -327,6 +325,12 @@ class Simulation:
         reason = self.driver.finished()
         if reason:
             self._stop_reason = str(reason)
+
+    def _row_at(self, t: float) -> list[float]:
+        """The channel row of the state at ``t``: the one just recorded, if it is of ``t``."""
+        if self._rows and self._last_recorded == t:
+            return self._rows[-1]
+        return self.runtime.channel_values(t)
 
     def _record_final(self) -> None:
         """The row of the final state (no step follows it to record it)."""

@@ -65,9 +65,10 @@ def test_tyre_that_loses_the_ground(reference_vehicle):
 
 
 def test_diverging_step(reference_vehicle):
-    """An absurd step (80 ms) with a steering step: Newton fails; the run stops cleanly."""
+    """An absurd step (250 ms) with a steering step: the run diverges and stops cleanly
+    (80 ms, which diverged while the tyre coupling was explicit, now runs)."""
     driver = OpenLoopDriver(steering_wheel_rad=([0.0, 0.5, 0.6], [0.0, 0.0, 2.0]))
-    settings = SimulationSettings(step_s=0.08, end_time_s=3.0, initial_speed_m_per_s=15.0)
+    settings = SimulationSettings(step_s=0.25, end_time_s=3.0, initial_speed_m_per_s=15.0)
     with pytest.raises(SimulationError, match="diverged|not finite|lost the ground") as error:
         Simulation(reference_vehicle, driver, settings).run()
     _check_partial(error, before_s=3.0)
