@@ -38,7 +38,7 @@ Topology (one suspension degree of freedom per corner plus wheel spin; docs/proc
   pace the carcass spring against the spin inertia rings at about 30 Hz), and
   explicitly it rings for h >= 2 ms. The slip velocity's other part, the contact
   point's speed, moves with the car's large mass and is predicted explicitly (see
-  :mod:`fsae_mbs.mbs.runtime`). The aerodynamic and driveline loads on the chassis are
+  :mod:`fsae_mbs.mbs.tyre_force`). The aerodynamic and driveline loads on the chassis are
   in its axes too.
 
 Steering: the inner tie-rod points of the steered corners sit on a rack body on a prismatic

@@ -35,7 +35,7 @@ def full_model_summary(name: str, vehicle) -> dict:
     strict=True,
     reason="open (issue 11 note): after the engine calibration (42 N m peak) and the driveline "
     "loss moving to the wheel side in the full model, the quasi-static 75 m is 4.949 s "
-    "against the full model's 5.18 s (-4.5 %); the 3 % agreement held before (-1.6 %)",
+    "against the full model's 5.19 s (-4.7 %); the 3 % agreement held before (-1.6 %)",
 )
 def test_acceleration_time_agrees_with_the_full_model(reference_vehicle):
     procedure = events.AccelerationEvent()
