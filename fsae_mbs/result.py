@@ -12,8 +12,9 @@ units travel with the data and any spreadsheet, pandas or MATLAB reads it) with 
 values in full precision (the shortest digits that read back exactly, written by
 Arrow's CSV writer), and a JSON sidecar ``run.json`` with the metadata (vehicle and
 set-up hash, package version, solver settings, why the run stopped). CSV with
-unit-bearing headers is the project's format for every table and diffs as text; a ``.npz`` path instead stores the same channels and
-metadata in one compressed numpy file (about 10x smaller, for large studies).
+unit-bearing headers is the project's format for every table and diffs as text; a
+``.npz`` path instead stores the same channels and metadata in one compressed numpy file
+(about 10x smaller, for large studies).
 
 The Outcome contract
 --------------------
