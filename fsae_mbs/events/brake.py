@@ -114,7 +114,7 @@ def run(
         f"brake: {procedure.brake_speed_kph:g} km/h to a stop at road friction "
         f"{procedure.road_friction:g}"
     )
-    # lock times to the millisecond: the model records every LOCK_RESOLUTION_S
+    # the model records every LOCK_RESOLUTION_S, the lock times' resolution
     event = procedure.event(vehicle)
     output = common.drive(
         vehicle, event, procedure.end_time_s, backend, output_interval_s=LOCK_RESOLUTION_S
