@@ -7,7 +7,6 @@ import math
 import os
 import signal
 import time
-from pathlib import Path
 
 from fsae_mbs.errors import SimulationError
 from fsae_mbs.result import Outcome, Status
@@ -29,14 +28,22 @@ def toy(vehicle, fail_at=None, hang_at=None, kill_at=None, kill_once_file=None, 
         raise SimulationError("toy solver diverged", time_s=0.25)
     if hang_at is not None and math.isclose(camber, hang_at):
         time.sleep(600)
-    if kill_at is not None and math.isclose(camber, kill_at):
-        marker = None if kill_once_file is None else Path(kill_once_file)
-        if marker is None or not marker.exists():
-            if marker is not None:
-                marker.write_text("killed once")
-            os.kill(os.getpid(), signal.SIGKILL)
+    if kill_at is not None and math.isclose(camber, kill_at) and _first(kill_once_file):
+        os.kill(os.getpid(), signal.SIGKILL)
     summary = {"score": score(camber, pressure), "camber_deg": camber, "ok": True}
     return Outcome.for_vehicle("toy", vehicle, Status.PASSED, "toy done", summary=summary)
+
+
+def _first(marker) -> bool:
+    """True for the first caller to claim ``marker`` (a file created atomically: two
+    workers reaching a kill case at once must not both die), or without a marker."""
+    if marker is None:
+        return True
+    try:
+        os.close(os.open(marker, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    return True
 
 
 def trade_off(camber_deg: float, pressure_kpa: float, lever_m: float, clicks: int):
