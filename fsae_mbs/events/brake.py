@@ -33,14 +33,15 @@ from fsae_mbs.events import analysis, common, plots, wheel_lock
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.procedure import road_friction, standing_start
 from fsae_mbs.events.report import number
+from fsae_mbs.mbs.settings import SimulationSettings
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
 
 NAME = "brake"
 #: Recording interval of the brake test's model channels (wheel lock times), s: the
-#: model's step (recording finer makes the backend integrate finer: at 1 ms the lock
+#: full model's step (recording finer makes the backend integrate finer: at 1 ms the lock
 #: delay after the brake goes on is the same 0.385 s, at five times the cost).
-LOCK_RESOLUTION_S = 0.005
+LOCK_RESOLUTION_S = SimulationSettings.step_s
 
 
 @dataclass(frozen=True)

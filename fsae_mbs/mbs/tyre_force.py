@@ -42,6 +42,7 @@ from fsae_mbs.tyre.transient import (
     MIN_RELAXATION_LENGTH_M,
     advance_slip_state,
     low_speed_time_constant,
+    relaxation_response,
 )
 
 #: Below this loaded-radius cosine (wheel plane nearly parallel to the road) no contact.
@@ -54,20 +55,15 @@ def _slip_damping(tyre, fz, vx, sigma, response, slope) -> float:
     """``-dFx/dv_sx`` of the step's force, N s/m: what the slip damper carries implicitly.
 
     Over the step the patch deflection answers the slip velocity ``v_sx`` by ``du =
-    -response dv_sx`` (:func:`_response`, s), the low-speed damping adds ``-tau dv_sx``,
-    and ``kappa' = u / sigma`` (``sigma`` the relaxation length, m). The deflection part
-    acts through the tyre's tangent slope ``dFx/dkappa`` (N, floored at 0: beyond the
-    peak the force falls, and the damper rests), the low-speed part through the slip
-    stiffness at kappa = 0, as the low-speed model defines it.
+    -response dv_sx`` (``response`` from
+    :func:`~fsae_mbs.tyre.transient.relaxation_response`, s), the low-speed damping adds
+    ``-tau dv_sx``, and ``kappa' = u / sigma`` (``sigma`` the relaxation length, m). The
+    deflection part acts through the tyre's tangent slope ``dFx/dkappa`` (N, floored at
+    0: beyond the peak the force falls, and the damper rests), the low-speed part through
+    the slip stiffness at kappa = 0, as the low-speed model defines it.
     """
     tau = low_speed_time_constant(vx, tyre.vxlow, DEFAULT_LOW_SPEED_DAMPING_S)
     return (max(slope, 0.0) * response + tyre.slip_stiffness(fz) * tau) / sigma
-
-
-def _response(rate: float, dt: float) -> float:
-    """Change over ``dt`` (s) of ``dx/dt = w - rate x`` per unit of ``w``, s (``rate``,
-    1/s, as ``advance_slip_state`` relaxes the deflections)."""
-    return dt if rate * dt < 1e-9 else -math.expm1(-rate * dt) / rate
 
 
 class WheelTyre:
@@ -228,7 +224,7 @@ class WheelContact:
         if fz > 0.0:
             sigma_kappa, sigma_alpha = tyre.relaxation_lengths(fz, gamma)
             sigma = max(sigma_kappa, MIN_RELAXATION_LENGTH_M)
-            response = _response(abs(vx) / sigma, dt)
+            response = relaxation_response(abs(vx) / sigma, dt)
             state = advance_slip_state(
                 self._start_deflection(vsx), self.v, vx, vsx, vsy, dt, sigma_kappa,
                 sigma_alpha, tyre.vxlow,

@@ -76,6 +76,13 @@ def _relax(x: float, drive: float, rate: float, dt: float) -> float:
     return x * factor + drive * (-math.expm1(-decay)) / rate
 
 
+def relaxation_response(rate: float, dt: float) -> float:
+    """Change over ``dt`` (s) of ``dx/dt = drive - rate x`` per unit of ``drive``, s: the
+    drive's factor in :func:`_relax` (``rate`` in 1/s), what a deflection's end-of-step
+    value answers a change of its slip velocity with."""
+    return dt if rate * dt < 1e-9 else -math.expm1(-rate * dt) / rate
+
+
 def low_speed_time_constant(vx: float, vxlow: float, tau0: float) -> float:
     """``tau(vx)`` of the low-speed damping, s (``tau0`` at standstill, 0 from VXLOW)."""
     speed = abs(vx)
