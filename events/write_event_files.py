@@ -12,7 +12,16 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs import load_vehicle
-from fsae_mbs.drivers import Constant, LeftPathAbort, Machine, Ramp, SpinAbort, Step, WheelLiftAbort
+from fsae_mbs.drivers import (
+    Constant,
+    LeftPathAbort,
+    Machine,
+    Ramp,
+    SpinAbort,
+    SteeringLockAbort,
+    Step,
+    WheelLiftAbort,
+)
 from fsae_mbs.events import (
     AccelerationEvent,
     AckermannTest,
@@ -71,6 +80,9 @@ def abort(item) -> str:
     if isinstance(item, WheelLiftAbort):
         return (f'kind = "wheel_lift"\nmin_normal_force_n = {number(item.min_normal_force_n)}\n'
                 f"hold_s = {number(item.hold_s)}")  # fmt: skip
+    if isinstance(item, SteeringLockAbort):
+        return (f'kind = "steering_lock"\nlimit_deg = {number(item.limit_deg)}\n'
+                f"lock_deg = {number(item.lock_deg)}")  # fmt: skip
     raise TypeError(item)
 
 

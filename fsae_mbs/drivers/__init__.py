@@ -3,7 +3,14 @@
 No Exudyn here: a driver sees only :class:`~fsae_mbs.drivers.interface.VehicleState`.
 """
 
-from fsae_mbs.drivers.aborts import Abort, LeftPathAbort, SignalAbort, SpinAbort, WheelLiftAbort
+from fsae_mbs.drivers.aborts import (
+    Abort,
+    LeftPathAbort,
+    SignalAbort,
+    SpinAbort,
+    SteeringLockAbort,
+    WheelLiftAbort,
+)
 from fsae_mbs.drivers.conditions import EndCondition, time_over
 from fsae_mbs.drivers.controls import CHANNELS, Constant, Machine, Ramp, Step
 from fsae_mbs.drivers.driver import (
@@ -26,6 +33,7 @@ __all__ = [
     "EndCondition", "Event", "LeftPathAbort", "Machine", "MiniEvent", "MiniEventDriver",
     "MiniEventRecord", "Outcome", "Path", "PathFollower", "PathFollowerTuning", "Projection",
     "Ramp", "Road", "Segment", "ShiftPlan", "SignalAbort", "SpeedController",
-    "SpeedControllerTuning", "SpinAbort", "Step", "UpShifter", "VehicleState", "WheelLiftAbort",
+    "SpeedControllerTuning", "SpinAbort", "SteeringLockAbort", "Step", "UpShifter",
+    "VehicleState", "WheelLiftAbort",
     "load_event", "steering_ratio_estimate", "time_over",
 ]  # fmt: skip

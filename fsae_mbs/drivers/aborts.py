@@ -126,3 +126,30 @@ class SignalAbort(Abort):
 
     def reason(self, state: VehicleState) -> str:
         return f"{self.why}: {self.signal} {self.test} {self.value:g}"
+
+
+@dataclass(frozen=True)
+class SteeringLockAbort(Abort):
+    """The steering wound to (nearly) full lock: the steering-wheel angle beyond
+    ``limit_deg`` either way (terminal understeer: the line is lost).
+
+    Attributes
+    ----------
+    limit_deg : float
+        Largest steering-wheel angle allowed, deg.
+    lock_deg : float
+        The car's full lock, deg (for the reason).
+    """
+
+    limit_deg: float
+    lock_deg: float
+
+    def conditions(self) -> list[EndCondition]:
+        return [
+            EndCondition("steering_wheel_deg", ">", self.limit_deg),
+            EndCondition("steering_wheel_deg", "<", -self.limit_deg),
+        ]
+
+    def reason(self, state: VehicleState) -> str:
+        steer = abs(math.degrees(state.inputs.steering_wheel_rad))
+        return f"understeer: steering wheel at {steer:.0f} deg of {self.lock_deg:.0f} deg lock"

@@ -7,12 +7,14 @@ Signals are named as in :mod:`fsae_mbs.drivers.signals`.
 
 from __future__ import annotations
 
+import operator
 from collections import defaultdict, deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
 
 from fsae_mbs.drivers.interface import VehicleState
-from fsae_mbs.drivers.signals import signal_value
+from fsae_mbs.drivers.signals import signal_reader
 from fsae_mbs.errors import InputError
 
 TESTS = (">", "<", "==", "steady")
@@ -78,6 +80,12 @@ class ConditionMonitor:
         self.start_time_s, self.start_distance_m = start_time_s, start_distance_m
         self._since: list[float | None] = [None] * len(self.conditions)
         self._history: list[deque] = [deque() for _ in self.conditions]
+        # per condition: the signal's reader, the instant test (None: steady), the hold, s
+        self._checks = tuple(
+            (signal_reader(c.signal, start_time_s, start_distance_m), _instant_test(c),
+             c.hold_s - 1e-12)
+            for c in self.conditions
+        )  # fmt: skip
         groups: dict[object, list[int]] = defaultdict(list)
         for index, condition in enumerate(self.conditions):
             groups[condition.group or index].append(index)
@@ -85,24 +93,22 @@ class ConditionMonitor:
 
     def update(self, state: VehicleState) -> EndCondition | None:
         """Feed a new state; returns a condition of the group that now holds, else None."""
-        holding = [self._holds(index, state) for index in range(len(self.conditions))]
+        now, since = state.time_s, self._since
+        holding = []
+        for index, (read, test, hold_s) in enumerate(self._checks):
+            value = read(state)
+            if test is None:
+                holding.append(self._steady(index, now, value))
+                continue
+            if not test(value):  # the hold starts again
+                since[index] = None
+            elif since[index] is None:
+                since[index] = now
+            holding.append(since[index] is not None and now - since[index] >= hold_s)
         for members in self._groups:
-            if all(holding[index] for index in members):
+            if all(map(holding.__getitem__, members)):
                 return self.conditions[members[0]]
         return None
-
-    def _holds(self, index: int, state: VehicleState) -> bool:
-        condition = self.conditions[index]
-        value = signal_value(condition.signal, state, self.start_time_s, self.start_distance_m)
-        now = state.time_s
-        if condition.test == "steady":
-            return self._steady(index, now, value)
-        if not _instant_test(condition, value):
-            self._since[index] = None
-        elif self._since[index] is None:
-            self._since[index] = now
-        since = self._since[index]
-        return since is not None and now - since >= condition.hold_s - 1e-12
 
     def _steady(self, index: int, now: float, value: float) -> bool:
         condition, history = self.conditions[index], self._history[index]
@@ -115,9 +121,17 @@ class ConditionMonitor:
         return max(values) - min(values) <= condition.tolerance
 
 
-def _instant_test(condition: EndCondition, value: float) -> bool:
+def _instant_test(condition: EndCondition) -> Callable[[float], bool] | None:
+    """The test of a ``>``, ``<`` or ``==`` condition as a function of the value (None for
+    ``steady``); it pickles."""
     if condition.test == ">":
-        return value > condition.value
+        return partial(operator.lt, condition.value)  # value > condition.value
     if condition.test == "<":
-        return value < condition.value
-    return abs(value - condition.value) <= condition.tolerance
+        return partial(operator.gt, condition.value)  # value < condition.value
+    if condition.test == "==":
+        return partial(_within, condition.value, condition.tolerance)
+    return None
+
+
+def _within(target: float, tolerance: float, value: float) -> bool:
+    return abs(value - target) <= tolerance

@@ -11,7 +11,13 @@ from __future__ import annotations
 import math
 from pathlib import Path as FilePath
 
-from fsae_mbs.drivers.aborts import LeftPathAbort, SignalAbort, SpinAbort, WheelLiftAbort
+from fsae_mbs.drivers.aborts import (
+    LeftPathAbort,
+    SignalAbort,
+    SpinAbort,
+    SteeringLockAbort,
+    WheelLiftAbort,
+)
 from fsae_mbs.drivers.conditions import TESTS, EndCondition
 from fsae_mbs.drivers.controls import Constant, Machine, Ramp, Step
 from fsae_mbs.drivers.mini_event import ROAD_KINDS, Event, MiniEvent, Road
@@ -39,6 +45,7 @@ ABORTS = {
     "spin": (SpinAbort, ("max_side_slip_deg", "min_speed_m_per_s", "hold_s")),
     "left_path": (LeftPathAbort, ("max_offset_m", "hold_s")),
     "wheel_lift": (WheelLiftAbort, ("min_normal_force_n", "hold_s")),
+    "steering_lock": (SteeringLockAbort, ("limit_deg", "lock_deg")),
     "signal": (SignalAbort, ("signal", "test", "value", "why", "hold_s")),
 }
 TEXT_ABORT_FIELDS = ("signal", "test", "why")
@@ -65,7 +72,7 @@ def load_event(path: str | FilePath, vehicle=None) -> Event:
     kerb road, ``parameters = {...}`` with that road's fields), an optional
     ``[path]`` (``segments = [{straight_m = 50}, {arc_radius_m = -9.125, arc_angle_deg =
     360}]`` or ``file = "line.csv"`` with ``x_m,y_m`` columns), ``[[aborts]]`` (``kind`` =
-    spin, left_path, wheel_lift or signal, with that abort's fields) and
+    spin, left_path, wheel_lift, steering_lock or signal, with that abort's fields) and
     ``[[mini_events]]``: ``name``, ``end = [{signal, test, value, tolerance, hold_s,
     group}]``, ``max_duration_s``, and per channel (``steering_wheel_deg``, ``throttle``,
     ``brake``, ``clutch``, ``gear``) a control table ``{kind = "constant" | "step" |

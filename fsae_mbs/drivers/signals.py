@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import partial
 
 from fsae_mbs.drivers.interface import VehicleState
 from fsae_mbs.errors import InputError
@@ -61,13 +62,46 @@ def signal_value(
     InputError
         For a name that is neither a known quantity nor a channel of the state.
     """
+    return signal_reader(name, start_time_s, start_distance_m)(state)
+
+
+def signal_reader(
+    name: str, start_time_s: float = 0.0, start_distance_m: float = 0.0
+) -> Callable[[VehicleState], float]:
+    """:func:`signal_value` of ``name`` as a function of the state alone, the name looked
+    up once (cheaper for a test at every driver step); it pickles.
+
+    Parameters
+    ----------
+    name : str
+    start_time_s, start_distance_m : float
+        As for :func:`signal_value`.
+    """
     if name == "time_s":
-        return state.time_s - start_time_s
+        return partial(_time_since, start_time_s)
     if name == "mini_event_distance_m":
-        return state.distance_m - start_distance_m
+        return partial(_distance_since, start_distance_m)
     if name in STATE_QUANTITIES:  # cheap, from the contract: before the model's channels
-        return float(STATE_QUANTITIES[name](state))
-    if name in state.channels:
+        return partial(_state_quantity, name)
+    return partial(_channel, name)
+
+
+def _time_since(start_time_s: float, state: VehicleState) -> float:
+    return state.time_s - start_time_s
+
+
+def _distance_since(start_distance_m: float, state: VehicleState) -> float:
+    return state.distance_m - start_distance_m
+
+
+def _state_quantity(name: str, state: VehicleState) -> float:
+    return float(STATE_QUANTITIES[name](state))
+
+
+def _channel(name: str, state: VehicleState) -> float:
+    try:  # one look-up (``in`` costs as much as reading, on the model's lazy channels)
         return float(state.channels[name])
+    except KeyError:
+        pass
     known = ", ".join([*MINI_EVENT_QUANTITIES, *STATE_QUANTITIES, *sorted(state.channels)])
     raise InputError(f"unknown signal (known: {known})", key=name)

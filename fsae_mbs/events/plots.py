@@ -11,6 +11,10 @@ from pathlib import Path
 import numpy as np
 
 CORNER_STYLE = {"fl": "C0-", "fr": "C1-", "rl": "C2--", "rr": "C3--"}
+#: Figure width and the margins around and between the panels, inches: fixed, so that
+#: saving draws once (a tight layout measured every label first: 40 % of the time).
+WIDTH_IN = 7.0
+MARGINS_IN = {"left": 0.85, "right": 0.2, "top": 0.4, "bottom": 0.55, "between": 0.55}
 
 
 def new_figure(rows: int = 1, height: float = 3.2):
@@ -18,15 +22,22 @@ def new_figure(rows: int = 1, height: float = 3.2):
     from fsae_mbs.report.figures import pyplot
 
     plt = pyplot()
-    figure, axes = plt.subplots(rows, 1, figsize=(7.0, height * rows), squeeze=False)
+    total = height * rows
+    figure, axes = plt.subplots(rows, 1, figsize=(WIDTH_IN, total), squeeze=False)
+    m = MARGINS_IN
+    bottom, top = m["bottom"] / total, 1.0 - m["top"] / total
+    panel = (total - m["top"] - m["bottom"] - (rows - 1) * m["between"]) / rows
+    figure.subplots_adjust(
+        left=m["left"] / WIDTH_IN, right=1.0 - m["right"] / WIDTH_IN, bottom=bottom, top=top,
+        hspace=m["between"] / panel,
+    )  # fmt: skip
     return figure, axes[:, 0]
 
 
 def save_figure(figure, file: Path) -> Path:
-    """Lay out and write ``figure`` to ``file``; returns the path."""
+    """Write ``figure`` to ``file``; returns the path."""
     from fsae_mbs.report.figures import save
 
-    figure.tight_layout()
     return save(figure, file)
 
 

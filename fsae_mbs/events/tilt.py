@@ -21,6 +21,7 @@ from fsae_mbs.events import analysis, common, plots
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.procedure import road_friction
 from fsae_mbs.events.report import number, per_item
+from fsae_mbs.mbs.road import TiltingPlatform
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import G
 
@@ -35,6 +36,10 @@ class TiltTest:
     max_angle_deg: float = 60.0
     settle_s: float = 0.5  #: at rest on the level platform before it starts to tilt (the
     #: model's start from its static solution rings for about 0.2 s)
+    #: the platform gets to its rate and back to rest over this time (an instant stop
+    #: jolts the car: the lowest load then depends on the integration step)
+    ramp_s: float = 1.0
+    hold_s: float = 0.5  #: at rest at the final angle before the test ends
     min_normal_force_n: float = 0.0  #: pass if every tyre's load stays above this
     road_friction: float | None = None  #: None: the vehicle's road
 
@@ -43,17 +48,26 @@ class TiltTest:
 
     @property
     def duration_s(self) -> float:
-        return self.settle_s + self.max_angle_deg / self.rate_deg_per_s
+        return self.settle_s + self.max_angle_deg / self.rate_deg_per_s + self.ramp_s + self.hold_s
+
+    @property
+    def platform(self) -> TiltingPlatform:
+        """The platform's motion (the road of the run)."""
+        return TiltingPlatform(**self._platform_parameters())
+
+    def _platform_parameters(self) -> dict:
+        return {
+            "rate_rad_per_s": math.radians(self.rate_deg_per_s),
+            "max_angle_rad": math.radians(self.max_angle_deg),
+            "start_time_s": self.settle_s,
+            "ramp_s": self.ramp_s,
+        }
 
     def event(self, vehicle=None) -> Event:
         road = Road(
             "tilt",
             friction_scale=road_friction(self, vehicle),
-            parameters={
-                "rate_rad_per_s": math.radians(self.rate_deg_per_s),
-                "max_angle_rad": math.radians(self.max_angle_deg),
-                "start_time_s": self.settle_s,
-            },
+            parameters=self._platform_parameters(),
         )
         hold = MiniEvent(
             "tilt",
@@ -124,11 +138,13 @@ def normal_forces(model) -> dict[str, np.ndarray] | None:
 
 def platform_angle_deg(model, procedure: TiltTest) -> np.ndarray:
     """The platform angle at each model sample: the model's channel, else the procedure's
-    ramp (level for ``settle_s``, then ``rate_deg_per_s`` up to ``max_angle_deg``), deg."""
+    platform motion (level for ``settle_s``, then ``rate_deg_per_s`` up to
+    ``max_angle_deg``, ramped over ``ramp_s``), deg."""
     if ch.ROAD_TILT_DEG in model:
         return model[ch.ROAD_TILT_DEG]
-    started = np.clip(model[ch.TIME] - procedure.settle_s, 0.0, None)
-    return np.minimum(started * procedure.rate_deg_per_s, procedure.max_angle_deg)
+    platform = procedure.platform
+    angle = np.degrees([platform.angle(t) for t in model[ch.TIME].tolist()])
+    return np.round(angle, 9)  # 60 deg, not the 59.99999999999999 of its radians
 
 
 def key_figures(summary: dict) -> str:

@@ -59,8 +59,11 @@ class TiltingPlatform:
     """A plane that turns about a longitudinal (x) axis: the FSAE tilt test.
 
     The platform starts level, turns at ``rate_rad_per_s`` from ``start_time_s`` and stops
-    at ``max_angle_rad``. A positive angle is a rotation about +x: the left (+y) side
-    rises. The hinge line runs along x through ``(y = axis_y_m, z = 0)``.
+    at ``max_angle_rad``. With ``ramp_s`` it gets up to its rate and back to rest at a
+    constant angular acceleration over that time (a trapezoidal rate; it reaches the
+    angle ``ramp_s`` later); without, it starts and stops at once, which jolts whatever
+    stands on it. A positive angle is a rotation about +x: the left (+y) side rises. The
+    hinge line runs along x through ``(y = axis_y_m, z = 0)``.
 
     Attributes
     ----------
@@ -72,27 +75,55 @@ class TiltingPlatform:
         Lateral position of the hinge line, m.
     start_time_s : float
         Time at which tilting starts, s.
+    ramp_s : float
+        Time to reach the rate and to come to rest from it, s (at most the time of the
+        turn at the rate, ``max_angle_rad / rate_rad_per_s``).
     """
 
     rate_rad_per_s: float = math.radians(1.0)
     max_angle_rad: float = math.radians(60.0)
     axis_y_m: float = 0.0
     start_time_s: float = 0.0
+    ramp_s: float = 0.0
 
     def __post_init__(self):
         if not 0.0 <= abs(self.max_angle_rad) < 0.5 * math.pi:
             raise InputError("tilt angle must be below 90 deg", key="max_angle_rad")
+        if self.ramp_s < 0.0 or (self.ramp_s > 0.0 and self.ramp_s > self._turn_s):
+            raise InputError(
+                f"must be between 0 and the time of the turn at the rate ({self._turn_s:g} s)",
+                key="ramp_s",
+            )
+
+    @property
+    def _turn_s(self) -> float:
+        """Time of the turn at the full rate, s."""
+        rate = abs(self.rate_rad_per_s)
+        return abs(self.max_angle_rad) / rate if rate > 0.0 else math.inf
+
+    def _motion(self, t: float) -> tuple[float, float]:
+        """Angle turned (magnitude, rad) and angular speed (magnitude, rad/s) at ``t``."""
+        rate, ramp, limit = abs(self.rate_rad_per_s), self.ramp_s, abs(self.max_angle_rad)
+        tau = t - self.start_time_s
+        end = self._turn_s + ramp  # at rest at the final angle from here
+        if tau <= 0.0 or rate == 0.0:
+            return 0.0, 0.0
+        if tau >= end:
+            return limit, 0.0
+        if tau < ramp:  # getting up to the rate
+            return 0.5 * rate * tau * tau / ramp, rate * tau / ramp
+        if tau > end - ramp:  # coming to rest
+            left = end - tau
+            return limit - 0.5 * rate * left * left / ramp, rate * left / ramp
+        return rate * (tau - 0.5 * ramp), rate
 
     def angle(self, t: float) -> float:
         """Platform angle at time ``t``, rad."""
-        turned = self.rate_rad_per_s * max(t - self.start_time_s, 0.0)
-        limit = abs(self.max_angle_rad)
-        return math.copysign(min(abs(turned), limit), self.max_angle_rad * self.rate_rad_per_s)
+        return math.copysign(self._motion(t)[0], self.max_angle_rad * self.rate_rad_per_s)
 
     def angle_rate(self, t: float) -> float:
         """Platform angular speed at ``t``, rad/s."""
-        moving = t > self.start_time_s and abs(self.angle(t)) < abs(self.max_angle_rad)
-        return self.rate_rad_per_s if moving else 0.0
+        return math.copysign(self._motion(t)[1], self.max_angle_rad * self.rate_rad_per_s)
 
     def surface(self, x, y, t):
         phi = self.angle(t)

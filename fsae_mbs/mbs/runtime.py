@@ -221,6 +221,7 @@ class ModelRuntime:
         self._dampers = [vehicle.damper(item.corner.axle) for item in model.corners]
         self._stops = [vehicle.axle(item.corner.axle).end_stops for item in model.corners]
         self._coil = [(c, 0.0) for c in self._design_lengths]
+        self._motion = (None, None)
         self._index_bodies()
 
     # -- inputs --------------------------------------------------------------------
@@ -403,7 +404,8 @@ class ModelRuntime:
         return damping
 
     def _brake_reaction(self, i) -> float:
-        """Brake torque on the upright about the spin axis (reaction of the disc), N m."""
+        """Brake torque of the disc, N m: on the upright about the spin axis (the reaction)
+        and the ``brake_torque`` channel (0 with the brake off, without asking Exudyn)."""
         if self._brakes_set[i] <= 0.0:
             return 0.0
         return float(self.mbs.GetObjectOutput(self.model.corners[i].brake, OV.Force))
@@ -543,7 +545,10 @@ class ModelRuntime:
 
     # -- channels ------------------------------------------------------------------
     def chassis_motion(self):
-        """Chassis kinematics of the last evaluated state (for the driver and channels)."""
+        """Chassis kinematics of the last evaluated state (for the driver and channels;
+        computed once per state)."""
+        if self._motion[0] is self.state:
+            return self._motion[1]
         pos, vel, rot, ang = self.state[0]
         xc = (rot[0], rot[3], rot[6])
         yc = (rot[1], rot[4], rot[7])
@@ -561,7 +566,9 @@ class ModelRuntime:
         wx = ang[0] * xc[0] + ang[1] * xc[1] + ang[2] * xc[2]
         wy = ang[0] * yc[0] + ang[1] * yc[1] + ang[2] * yc[2]
         wz = ang[0] * zc[0] + ang[1] * zc[1] + ang[2] * zc[2]
-        return pos, (vx, vy, vz), (ax, ay, az), (roll, pitch, yaw), (wx, wy, wz)
+        motion = pos, (vx, vy, vz), (ax, ay, az), (roll, pitch, yaw), (wx, wy, wz)
+        self._motion = (self.state, motion)
+        return motion
 
     def advance_distance(self, dt: float) -> None:
         """Integrate the path length of the centre of mass over the accepted step."""
@@ -611,7 +618,7 @@ class ModelRuntime:
             spring_force = self.model.preloads_n[i] + self._spring_rates[i] * spring_travel
             damper_force = four_slope_force(self._dampers[i], damper_speed)
             stop_force = self._end_stop_force(i, -spring_travel)
-            brake = self._brake_output(i)
+            brake = self._brake_reaction(i)
             drive = self._drive_torque(i)
             values += [
                 fx, fy, fz, mz, kappa, alpha * _DEG, camber * _DEG, toe * _DEG, steer * _DEG,
@@ -645,9 +652,6 @@ class ModelRuntime:
         if extension > stops.rebound_clearance_m:
             return -stops.rebound_rate_n_per_m * (extension - stops.rebound_clearance_m)
         return 0.0
-
-    def _brake_output(self, i):
-        return self.mbs.GetObjectOutput(self.model.corners[i].brake, OV.Force)
 
     def _drive_torque(self, i):
         if i < 2 or self.static:

@@ -47,25 +47,29 @@ MODIFIED_NEWTON_CONTRACTIVITY = 0.1
 
 
 class _LazyChannels(Mapping):
-    """The channel mapping a driver sees, computed only if the driver reads it."""
+    """The channel mapping a driver sees: the row of the state, computed only if the
+    driver reads a channel (``compute()`` returns it, in the order of :data:`CHANNELS`)."""
 
     def __init__(self, compute):
         self._compute = compute
-        self._values = None
-
-    def _get(self):
-        if self._values is None:
-            self._values = self._compute()
-        return self._values
+        self._row = None
 
     def __getitem__(self, key):
-        return self._get()[key]
+        if self._row is None:
+            self._row = self._compute()
+        return self._row[_CHANNEL_INDEX[key]]
+
+    def __contains__(self, key) -> bool:
+        return key in _CHANNEL_INDEX
 
     def __iter__(self):
-        return iter(self._get())
+        return iter(CHANNELS)
 
     def __len__(self):
         return len(CHANNELS)
+
+
+_CHANNEL_INDEX = {name: index for index, name in enumerate(CHANNELS)}
 
 
 def vehicle_metadata(vehicle) -> dict:
@@ -315,7 +319,7 @@ class Simulation:
             engine_speed_rpm=runtime.spins[CRANK] / RPM,
             gear=runtime.gear,
             inputs=runtime.inputs,
-            channels=_LazyChannels(lambda: dict(zip(CHANNELS, self._row_at(t), strict=True))),
+            channels=_LazyChannels(lambda: self._row_at(t)),
         )
         inputs = self.driver.synchronize(state)
         if not isinstance(inputs, DriverInputs):

@@ -1,6 +1,7 @@
 """FSAE events on the full-vehicle multibody model (quick variants), checking physics.
 
-- tilt: the normal forces sum to m g cos(theta) (quasi-static platform; docs/procedures.md);
+- tilt: the normal forces sum to m g cos(theta) (quasi-static platform; docs/procedures.md),
+  and the lowest load is the same at half the step;
 - brake: a higher front brake balance locks the front wheels earlier; too little front
   brake leaves the fronts unlocked and fails the test;
 - acceleration: the photocell time matches the driver's trace, up-shifts at the shift speed;
@@ -45,6 +46,20 @@ def test_tilt_normal_forces_sum_to_m_g_cos_theta(vehicle, tmp_path):
     fz = {code: model[f"fz_{code}_n"] for code in ("fl", "rl", "fr", "rr")}
     end = -1
     assert fz["fl"][end] + fz["rl"][end] < fz["fr"][end] + fz["rr"][end]
+
+
+def test_tilt_lowest_load_does_not_depend_on_the_step(vehicle):
+    # the platform comes to rest over its ramp: with an instant stop, read in the jolt,
+    # the front left's minimum was 30.3 N at 5 ms and 24.7 N at 2.5 ms (full test)
+    from fsae_mbs.events.backend import FullModelBackend
+
+    lowest = [
+        run_event("tilt", vehicle, quick=True, backend=FullModelBackend(step_s=step)).summary
+        for step in (0.005, 0.0025)
+    ]
+    assert lowest[0]["lowest_wheel"] == lowest[1]["lowest_wheel"] == "fl"
+    # the model's step-size tolerance for end values (tests/integration/mbs): 0.5 %
+    assert lowest[0]["min_fz_n"]["fl"] == pytest.approx(lowest[1]["min_fz_n"]["fl"], rel=0.005)
 
 
 def test_brake_more_front_balance_locks_the_fronts_earlier(vehicle):

@@ -25,6 +25,7 @@ from fsae_mbs.drivers import (
     Segment,
     ShiftPlan,
     SpinAbort,
+    SteeringLockAbort,
     Step,
     UpShifter,
     WheelLiftAbort,
@@ -133,6 +134,25 @@ def test_beyond_the_friction_limit_the_car_leaves_the_line_and_the_event_aborts(
     _, driver, _ = run_skidpad(1.08)
     assert not driver.outcome.completed
     assert "left the road" in driver.outcome.reason or "spin" in driver.outcome.reason
+
+
+def test_steering_lock_abort_ends_the_run_at_the_first_state_past_the_limit():
+    # at 0.9 of the limit the follower holds about 6 deg of steering wheel on the circle
+    # (tau_s 0.18, plant steering ratio): a 3 deg limit trips on the way into circle 1
+    speed = 0.9 * LIMIT_SPEED
+    event, follower = skidpad_event(speed)
+    event = Event(event.name, event.mini_events, aborts=(SteeringLockAbort(3.0, 120.0),),
+                  path=event.path, initial_speed_m_per_s=speed)  # fmt: skip
+    driver = MiniEventDriver(event, path_follower=follower)
+    trace = simulate(Plant.at_speed(speed, gear=1), driver, 60.0)
+    assert not driver.outcome.completed
+    reason = driver.outcome.reason
+    assert reason.startswith("understeer: steering wheel at 3 deg of 120 deg lock"), reason
+    # the trace's last output is the first beyond the limit, in force at the abort's state
+    steer = np.degrees(np.abs(trace["steering_wheel_rad"]))
+    assert steer[-1] > 3.0 and np.all(steer[:-1] <= 3.0)
+    assert driver.outcome.time_s == pytest.approx(trace["time_s"][-1] + 0.01, abs=1e-9)
+    assert driver.outcome.time_s < 30.0 / speed + 0.25 * 2 * math.pi * RADIUS / speed
 
 
 def test_speed_controller_reaches_a_new_target_without_pedal_overlap():

@@ -120,7 +120,8 @@ def test_skidpad_search_on_the_plant_finds_the_friction_limit():
 
 
 def _plant_vehicle():
-    """The few vehicle fields the skidpad definition reads (gear choice), from the plant."""
+    """The few vehicle fields the skidpad definition reads (gear choice, the steering lock
+    of its abort), from the plant and the driver's default lock."""
     from types import SimpleNamespace
 
     from plant import PlantParameters
@@ -130,4 +131,5 @@ def _plant_vehicle():
         gear_ratios=overall, upshift_speed_rpm=11000.0,  # only the number of gears is read
         overall_ratio=lambda gear: overall[gear - 1],
     )  # fmt: skip
-    return SimpleNamespace(powertrain=powertrain)
+    steering = SimpleNamespace(steering_wheel_limit_rad=math.radians(120.0))
+    return SimpleNamespace(powertrain=powertrain, steering=steering)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from fsae_mbs.errors import InputError
@@ -43,6 +44,30 @@ def test_tilting_platform_surface_velocity_is_rotation_about_hinge():
     vx, vy, vz = road.velocity(0.0, y, z, 10.0)
     assert (vx, vy, vz) == pytest.approx((0.0, -rate * z, rate * (y - 0.2)))
     assert road.velocity(0.0, y, z, 70.0) == (0.0, 0.0, 0.0)  # stopped at 60 deg
+
+
+def test_a_ramped_platform_reaches_the_same_angle_smoothly_a_ramp_later():
+    # trapezoidal rate: 0 -> 1 deg/s over 1 s, held, 1 deg/s -> 0 over 1 s at 60 deg
+    road = TiltingPlatform(start_time_s=0.5, ramp_s=1.0)
+    rate = math.radians(1.0)
+    assert road.angle(0.5) == 0.0 and road.angle_rate(0.5) == 0.0
+    assert road.angle(1.0) == pytest.approx(0.5 * rate * 0.5**2)  # constant acceleration
+    assert road.angle_rate(1.0) == pytest.approx(0.5 * rate)
+    assert road.angle(30.5) == pytest.approx(rate * (30.0 - 0.5))  # the ramp's half-second
+    assert road.angle_rate(30.5) == rate
+    assert road.angle(61.5) == pytest.approx(math.radians(60.0)) and road.angle_rate(61.5) == 0.0
+    # the rate is continuous (no jolt) and is the derivative of the angle everywhere
+    times = np.linspace(0.0, 63.0, 12601)
+    angles = np.array([road.angle(t) for t in times])
+    rates = np.array([road.angle_rate(t) for t in times])
+    assert np.max(np.abs(np.diff(rates))) <= rate * 0.005 / 1.0 + 1e-15
+    assert np.gradient(angles, times) == pytest.approx(rates, abs=rate * 0.003)
+
+
+def test_a_ramp_longer_than_the_turn_is_refused():
+    with pytest.raises(InputError, match="ramp_s"):
+        TiltingPlatform(rate_rad_per_s=math.radians(10.0), max_angle_rad=math.radians(5.0),
+                        ramp_s=1.0)  # fmt: skip
 
 
 def test_tilting_platform_refuses_vertical():
