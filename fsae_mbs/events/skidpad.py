@@ -117,8 +117,8 @@ class Skidpad:
             max_duration_s=self.end_distance_m / max(entry_speed_m_per_s, 1.0) * 3.0 + 5.0,
         )
         offset = self.max_offset_m if self.max_offset_m is not None else 0.5 * self.lane_width_m
-        lock = round(math.degrees(vehicle.steering.steering_wheel_limit_rad), 9)  # 120, not
-        # the 119.99999999999999 of its radians
+        # full lock, deg (120, not the 119.99999999999999 of its radians)
+        lock = round(math.degrees(vehicle.steering.steering_wheel_limit_rad), 9)
         aborts = (
             SpinAbort(), LeftPathAbort(offset), WheelLiftAbort(hold_s=self.max_lift_s),
             SteeringLockAbort(self.max_steering_fraction * lock, lock),  # ends such a run early

@@ -89,7 +89,7 @@ class TiltingPlatform:
     def __post_init__(self):
         if not 0.0 <= abs(self.max_angle_rad) < 0.5 * math.pi:
             raise InputError("tilt angle must be below 90 deg", key="max_angle_rad")
-        if self.ramp_s < 0.0 or (self.ramp_s > 0.0 and self.ramp_s > self._turn_s):
+        if not 0.0 <= self.ramp_s <= self._turn_s:
             raise InputError(
                 f"must be between 0 and the time of the turn at the rate ({self._turn_s:g} s)",
                 key="ramp_s",
