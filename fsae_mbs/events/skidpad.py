@@ -214,6 +214,8 @@ def _tracking(output: RunOutput, procedure: Skidpad, vehicle, reason: str):
         limit = procedure.max_steering_std_deg
         return False, (f"oscillating: steering-wheel std {wobble:.1f} deg over the steady part "
                        f"of circle 1 (limit {limit:g} deg)")  # fmt: skip
+    # the steering-lock abort ends a run whose applied steering winds that far; this
+    # catches the driver's last output, which no step applied
     lock = math.degrees(vehicle.steering.steering_wheel_limit_rad)
     steer = float(np.degrees(np.max(np.abs(output.trace["steering_wheel_rad"]))))  # whole run
     if steer >= procedure.max_steering_fraction * lock:
