@@ -29,6 +29,19 @@ from fsae_mbs.tyre.axes import inclination_from_camber
 from fsae_mbs.units import G
 
 DRIVE_SMOOTHING_M_PER_S = 0.5  #: width of the smoothing of the drive tables over speed, m/s
+#: Width of the smooth drive/brake switch, N (``sqrt(fx^2 + eps^2)``, ocp/model.py): the
+#: published F1 car's. Its Catalunya solve at 500 points took 223 iterations at 10 N and
+#: 355 at 30 N (with laps 70 ms faster), over that case's 15 s budget.
+SPLIT_SMOOTHING_N = 10.0
+#: The FSAE car's switch width, N. At 10 N, IPOPT crawled for some 180 iterations where
+#: the force crosses zero between braking and driving (its curvature there is 1 / (2 eps)).
+#: Measured at 1 m (iterations, 10 N -> 30 N): FSG racing line 260 -> 143, centreline
+#: 348 -> 241, autocross 192 -> 116 and its centreline 374 -> 261; FSG at 0.5 m 654 -> 112
+#: and 2 m 101 -> 87, the autocross at 2 m 588 -> 129, a parameter case 286 -> 102, ride
+#: heights and springs free 169 -> 210. The laps moved by +0.7, +2.0, +1.2, -19, +22,
+#: +0.8, -5.3, -14 and +0.7 ms. 15 N of drive and 15 N of brake at once at fx = 0 cost the
+#: car nothing measurable.
+FSAE_SPLIT_SMOOTHING_N = 30.0
 CORNER_KEYS = ("fl", "fr", "rl", "rr")
 AXLES = ("front", "rear")
 
@@ -131,6 +144,10 @@ class DoubleTrackCar:
         ``{"front": AxleGeometry, "rear": AxleGeometry}``: roll centres and camber curves
         (the FSAE car's, from the kinematics); None for a car without them (static
         camber, the whole lateral transfer through the springs).
+    drive_split_smoothing_n : float
+        Width eps of the smooth switch between drive and brake force (a numerical
+        setting of the OCP, not car data: :mod:`~fsae_mbs.ocp.model`), N; default
+        :data:`SPLIT_SMOOTHING_N`, the FSAE car :data:`FSAE_SPLIT_SMOOTHING_N`.
     """
 
     mass_kg: float
@@ -160,6 +177,7 @@ class DoubleTrackCar:
     max_speed_m_per_s: float = 45.0
     max_wheel_load_n: float | None = None
     axle_geometry: dict | None = field(default=None, repr=False)
+    drive_split_smoothing_n: float = SPLIT_SMOOTHING_N
 
     @classmethod
     def from_vehicle(cls, vehicle, tyre, geometry: bool = True) -> DoubleTrackCar:
@@ -200,6 +218,7 @@ class DoubleTrackCar:
             pressure_rear_pa=setup.rear.tyre_pressure_pa,
             air_density_kg_per_m3=vehicle.aero.air_density_kg_per_m3,
             axle_geometry=axle_geometry(vehicle) if geometry else None,
+            drive_split_smoothing_n=FSAE_SPLIT_SMOOTHING_N,
         )
 
     def corner_position(self, code: str) -> tuple[float, float]:

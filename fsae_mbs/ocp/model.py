@@ -34,7 +34,7 @@ Path equalities (each is zero on a solution):
    lateral load transfer between the axles as the suspension does.
 
 ``F_drive = (fx + |fx|_eps) / 2`` and ``F_brake = F_drive - fx`` with the smooth
-``|fx|_eps = sqrt(fx^2 + eps^2)``, eps = :data:`SPLIT_SMOOTHING_N`.
+``|fx|_eps = sqrt(fx^2 + eps^2)``, eps = the car model's ``drive_split_smoothing_n``.
 
 Path inequalities (each <= 0): drive force within the full-throttle force of the
 powertrain at the current speed (the lap room's drive model: engine map, gear by the
@@ -87,8 +87,6 @@ CONTROL_SCALE = np.array([0.1, 1000.0, 0.1, 0.1, 1000.0, 1000.0, 1000.0, 1000.0]
 PARAMETER_SCALE = np.array([0.01, 0.01, 1.0e4, 1.0e4])
 EQUALITY_SCALE = np.array([1000.0, 1000.0, 1000.0, 1000.0, 1000.0, math.radians(1.0)])
 INEQUALITY_SCALE = np.array([1000.0, 0.01, 0.01, 1.0, 1.0, 1.0, 1.0])
-
-SPLIT_SMOOTHING_N = 10.0  #: eps of the smooth drive/brake split, N
 
 
 @dataclass(frozen=True)
@@ -206,7 +204,7 @@ def _equations(
     down_f, down_r, drag = q * cl_f, q * cl_r, q * cd
 
     # driveline split and tyre forces (wheel axes), rotated into the vehicle frame
-    smooth_abs = ca.sqrt(fx_cmd**2 + SPLIT_SMOOTHING_N**2)
+    smooth_abs = ca.sqrt(fx_cmd**2 + car.drive_split_smoothing_n**2)
     f_drive = 0.5 * (fx_cmd + smooth_abs)
     f_brake = f_drive - fx_cmd
     bb = car.brake_balance_front

@@ -99,6 +99,11 @@ CENTRELINE_TOLERANCE_M = 0.01
 #: Lateral accelerations (g) of the start points tried by ``steady_state_limit``.
 STEADY_STATE_GUESSES_G = (1.5, 0.8, 2.2)
 
+#: IPOPT options of every solve: MUMPS's work space 10 % above its own estimate, not
+#: IPOPT's 1000 %, which it allocated and cleared at each factorisation (measured on FSG:
+#: the same iterates, system time 1.37 s -> 0.06 s of a 8.8 s solve).
+SOLVER_OPTIONS = {"mumps_mem_percent": 10}
+
 #: IPOPT options of a solve from an initial guess: the barrier parameter starts at 0.01
 #: instead of IPOPT's 0.1 (measured: Catalunya's F1 at 500 points converged from all four
 #: guesses tried, 0.7-1.0 of the friction, in 214-433 iterations, laps 75.10-75.54 s,
@@ -448,6 +453,7 @@ class MinimumLapTimeProblem:
             "ipopt.tol": settings.tolerance,
             "ipopt.linear_solver": settings.linear_solver,
             "ipopt.sb": "yes",
+            **{f"ipopt.{key}": value for key, value in SOLVER_OPTIONS.items()},
             **{f"ipopt.{key}": value for key, value in COLD_START_OPTIONS.items()},
             **{f"ipopt.{key}": value for key, value in settings.ipopt_options.items()},
         }
