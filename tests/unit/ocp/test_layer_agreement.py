@@ -4,9 +4,9 @@ The OCP car held on the centreline (``OcpSettings(centreline=True)``) drives the
 the quasi-static lap; with one physics in both (camber with roll and travel and the
 roll-centre load transfer of the quasi-static car's suspension summary, ocp/car.py
 ``axle_geometry``, on by default; the yaw moment of the rear drive split in both) the two
-laps should agree within 2 % on FSG. Measured (road 0.75, the CLI's 1 m grid): 20.249 s
-OCP against 20.630 s quasi-static, 1.85 % (0.5 m grid: 20.260 s, so 1 m is converged to
-0.05 %; a 2 m grid is not: 20.146 s, its steps smooth the chicanes' yaw transients).
+laps should agree within 2 % on FSG. Measured (road 0.75, the CLI's 1 m grid): 20.251 s
+OCP against 20.630 s quasi-static, 1.84 % (0.5 m grid: 20.263 s, so 1 m is converged to
+0.06 %; a 2 m grid is not: 20.148 s, its steps smooth the chicanes' yaw transients).
 Where the rest lies: docs/validation.md, Layer agreement.
 """
 
