@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -146,6 +147,23 @@ def test_fsg_optimal_lap_beats_quasi_static_centreline_lap(fsg):
     right = problem.track.interpolate(baseline.s_m, problem.track.width_right_m) - half
     assert np.all(baseline.states["n"] <= left + 1e-6)
     assert np.all(baseline.states["n"] >= -right - 1e-6)
+
+
+def test_drive_brake_switch_width_is_numerics_not_physics(fsg, vehicle, models):
+    """The FSAE car's 30 N switch (ocp/car.py, chosen for IPOPT's sake) against the
+    narrower 10 N: the same lap to 0.1 % (measured here, FSG at 2 m on the test surface:
+    15.9201 s against 15.9199 s, in 61 and 168 iterations; at 1 m on the 0.75 road 16.8157 s
+    against 16.8150 s)."""
+    problem, quasi_static, baseline = fsg
+    model = car_from_vehicle(vehicle, metamodels=models)
+    assert model.car.drive_split_smoothing_n == 30.0
+    narrow = dataclasses.replace(
+        model, car=dataclasses.replace(model.car, drive_split_smoothing_n=10.0)
+    )
+    other = MinimumLapTimeProblem(narrow, problem.track, problem.settings)
+    result = other.solve(initial_guess=quasi_static)
+    assert result.success, result.message
+    assert result.lap_time_s == pytest.approx(baseline.lap_time_s, rel=1e-3)
 
 
 def _combined_friction(tyre, loads):
