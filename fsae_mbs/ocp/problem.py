@@ -101,7 +101,7 @@ STEADY_STATE_GUESSES_G = (1.5, 0.8, 2.2)
 
 #: IPOPT options of every solve: MUMPS's work space 10 % above its own estimate, not
 #: IPOPT's 1000 %, which it allocated and cleared at each factorisation (measured on FSG:
-#: the same iterates, system time 1.37 s -> 0.06 s of a 8.8 s solve).
+#: the same iterates, system time 1.37 s -> 0.06 s of an 8.8 s solve).
 SOLVER_OPTIONS = {"mumps_mem_percent": 10}
 
 #: IPOPT options of a solve from an initial guess: the barrier parameter starts at 0.01
