@@ -44,11 +44,11 @@ def main() -> int:
         print(f"track {FSG} not found (it ships in tests/data/tracks)")
         return 1
     started = time.perf_counter()
-    from fsae_mbs.io.vehicle_toml import load_vehicle
     from fsae_mbs.lapsim.lap import simulate_lap
     from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels
     from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
     from fsae_mbs.track import load_track
+    from fsae_mbs.vehicle.folder import load_vehicle
 
     vehicle = load_vehicle(VEHICLE_DIR)
     track = load_track(FSG, step_m=1.0)

@@ -40,11 +40,11 @@ def main() -> int:
     parser.add_argument("--points", type=int, default=500, help="grid points (default 500)")
     parser.add_argument("--no-cases", action="store_true", help="only the plain car's solve")
     args = parser.parse_args()
-    from fsae_mbs.io.double_track import load_heave_spring_case
-    from fsae_mbs.io.vehicle_toml import load_vehicle
     from fsae_mbs.ocp.double_track import car_from_double_track, heave_case_bounds
     from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
     from fsae_mbs.track import load_track
+    from fsae_mbs.vehicle.double_track import load_heave_spring_case
+    from fsae_mbs.vehicle.folder import load_vehicle
 
     vehicle = load_vehicle(VEHICLE_DIR)
     track = load_track(CATALUNYA, step_m=None)

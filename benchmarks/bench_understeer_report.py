@@ -13,9 +13,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
 from fsae_mbs.report import understeer_report
 from fsae_mbs.report.runs import run_setup
+from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
 CAR = Path(__file__).resolve().parents[1] / "vehicles" / "fsae_reference"
 

@@ -7,7 +7,7 @@ The procedure is docs/procedures.md, "Ackermann test"; the code is fsae_mbs.even
 import sys
 from pathlib import Path
 
-from fsae_mbs.events.script import main
+from fsae_mbs.cli.event_script import main
 
 REFERENCE_CAR = Path(__file__).resolve().parents[1] / "vehicles" / "fsae_reference"
 

@@ -17,11 +17,10 @@ Quick use::
 from __future__ import annotations
 
 from fsae_mbs._lazy import lazy_names
+from fsae_mbs._version import __version__
 from fsae_mbs.errors import AssemblyError, FsaeMbsError, InputError, SimulationError
-from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
 from fsae_mbs.vehicle import Setup, Vehicle
-
-__version__ = "0.1.0"
+from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
 #: Names loaded on first use, and the module that holds each.
 _LAZY = {

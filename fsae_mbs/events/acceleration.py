@@ -23,8 +23,8 @@ from fsae_mbs.drivers import (
 )
 from fsae_mbs.events import analysis, common, plots
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, standing_start
-from fsae_mbs.events.report import number
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 

@@ -26,8 +26,8 @@ from fsae_mbs.drivers import (
 )
 from fsae_mbs.drivers import Path as DrivingLine
 from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
-from fsae_mbs.events.report import number
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
 

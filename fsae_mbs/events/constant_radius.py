@@ -40,8 +40,8 @@ from fsae_mbs.drivers import (
 from fsae_mbs.drivers import Path as DrivingLine
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events import common, plots
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
-from fsae_mbs.events.report import number
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G
 
@@ -146,7 +146,7 @@ def run(
     geometric estimate of the steering).
     """
     from fsae_mbs.drivers import steering_ratio_estimate
-    from fsae_mbs.report import understeer
+    from fsae_mbs.events import steady_state_analysis as understeer
 
     procedure = common.chosen(procedure, ConstantRadiusTest, quick, vehicle)
     progress(

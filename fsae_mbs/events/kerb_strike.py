@@ -29,8 +29,8 @@ from fsae_mbs.drivers import (
 )
 from fsae_mbs.events import analysis, bend, common
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
-from fsae_mbs.events.report import number
 from fsae_mbs.result import Outcome
 
 NAME = "kerb-strike"

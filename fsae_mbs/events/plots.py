@@ -19,7 +19,7 @@ MARGINS_IN = {"left": 0.85, "right": 0.2, "top": 0.4, "bottom": 0.55, "between":
 
 def new_figure(rows: int = 1, height: float = 3.2):
     """A figure of ``rows`` panels stacked, ``height`` inches each: (figure, axes)."""
-    from fsae_mbs.report.figures import pyplot
+    from fsae_mbs.figures import pyplot
 
     plt = pyplot()
     total = height * rows
@@ -36,7 +36,7 @@ def new_figure(rows: int = 1, height: float = 3.2):
 
 def save_figure(figure, file: Path) -> Path:
     """Write ``figure`` to ``file``; returns the path."""
-    from fsae_mbs.report.figures import save
+    from fsae_mbs.figures import save
 
     return save(figure, file)
 

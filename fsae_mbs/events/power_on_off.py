@@ -17,8 +17,8 @@ import numpy as np
 
 from fsae_mbs.drivers import HOLD, Constant, Event, MiniEvent, Road, SpinAbort, Step, time_over
 from fsae_mbs.events import analysis, bend, common
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
-from fsae_mbs.events.report import number
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
 

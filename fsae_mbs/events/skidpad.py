@@ -34,8 +34,8 @@ from fsae_mbs.drivers import Path as DrivingLine
 from fsae_mbs.events import analysis, common, plots
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.backend import RunOutput
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
-from fsae_mbs.events.report import number
 from fsae_mbs.events.search import SearchRun, limit_speed_search
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G

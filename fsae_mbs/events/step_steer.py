@@ -31,8 +31,8 @@ from fsae_mbs.drivers import (
     time_over,
 )
 from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
-from fsae_mbs.events.report import number
 from fsae_mbs.events.understeer import understeer_by_steering_wheel
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G

@@ -19,8 +19,8 @@ import numpy as np
 from fsae_mbs.drivers import Constant, Event, MiniEvent, Road, WheelLiftAbort, time_over
 from fsae_mbs.events import analysis, common, plots
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.formatting import number, per_item
 from fsae_mbs.events.procedure import road_friction
-from fsae_mbs.events.report import number, per_item
 from fsae_mbs.mbs.road import TiltingPlatform
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import G

@@ -26,6 +26,7 @@ from fsae_mbs.errors import InputError
 from fsae_mbs.events import bend, common, registry
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.backend import FullModelBackend
+from fsae_mbs.events.formatting import number
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 
@@ -143,8 +144,6 @@ def generic_figures(output) -> dict:
 
 def key_figures(summary: dict) -> str:
     """A user event's line of a table."""
-    from fsae_mbs.events.report import number
-
     return (
         f"{number(summary.get('end_time_s'), '{:.2f}')} s, "
         f"{number(summary.get('distance_m'), '{:.1f}')} m, "

@@ -7,7 +7,6 @@ their keys (deg, mm, N/m ...); tables show the unit beside each name.
 from __future__ import annotations
 
 import csv
-import json
 import math
 from pathlib import Path
 
@@ -16,7 +15,6 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.kinematics.axle import axle_metrics, sweep_roll, sweep_steer_axle
 from fsae_mbs.kinematics.corner import CornerKinematics
-from fsae_mbs.result import to_jsonable
 
 #: Unit suffixes of keys -> unit shown in tables (longest suffix first).
 UNITS = (
@@ -253,7 +251,7 @@ PLOTS = {
 
 def plot_sweep(data: dict[str, dict], sweep: str, path: str | Path, title: str) -> None:
     """The usual kinematic curves of a sweep as one figure (matplotlib, Agg)."""
-    from fsae_mbs.report.figures import pyplot
+    from fsae_mbs.figures import pyplot
 
     plt = pyplot()
 
@@ -276,61 +274,3 @@ def plot_sweep(data: dict[str, dict], sweep: str, path: str | Path, title: str) 
     fig.suptitle(title)
     fig.savefig(path, dpi=110)
     plt.close(fig)
-
-
-# -- command line ----------------------------------------------------------------------------
-
-
-def run_cli(args) -> int:
-    """The ``fsae-mbs kinematics`` handler (see :mod:`fsae_mbs.kinematics.cli`)."""
-    from fsae_mbs import load_setup, load_vehicle
-
-    setup = load_setup(args.setup) if args.setup else None
-    vehicle = load_vehicle(args.vehicle_dir, setup=setup)
-    title = f"{vehicle.name}, set-up '{vehicle.setup.name}'"
-    if args.sweep is None:
-        if args.plot:
-            raise InputError("--plot draws a sweep: give --sweep bump|roll|steer", key="--plot")
-        axles = [args.axle] if args.axle else ["front", "rear"]
-        report = design_report(vehicle, axles)
-        if args.json:
-            print(json.dumps(to_jsonable(report), indent=2))
-        elif args.csv:
-            write_design_csv(report, args.csv)
-            print(f"wrote design metrics to {args.csv}")
-        else:
-            heading = f"Suspension kinematics at design: {title}"
-            print(design_table(report, heading, setup_summary(vehicle, axles)))
-        return 0
-    values, axles = _sweep_values(args, vehicle)
-    data = sweep_data(vehicle, args.sweep, axles, values)
-    sweep_title = f"{args.sweep} sweep: {title}"
-    if args.json:
-        print(json.dumps(to_jsonable(data)))
-    elif args.csv:
-        write_csv(data, args.csv)
-        print(f"wrote {args.sweep} sweep to {args.csv}")
-    else:
-        print(sweep_table(data, args.sweep, sweep_title))
-    if args.plot:
-        plot_sweep(data, args.sweep, args.plot, sweep_title)
-        if not args.json:
-            print(f"wrote plot to {args.plot}")
-    return 0
-
-
-def _sweep_values(args, vehicle) -> tuple[np.ndarray, list[str]]:
-    option, text = {
-        "bump": ("--travel-mm", args.travel_mm),
-        "roll": ("--roll-deg", args.roll_deg),
-        "steer": ("--rack-mm", args.rack_mm),
-    }[args.sweep]
-    values = parse_range(text, option)
-    if args.sweep == "steer":
-        if args.axle == "rear" or not vehicle.front.steered:
-            raise InputError("the steer sweep is of the steered front axle", key="--axle")
-        limit = vehicle.steering.rack_travel_limit_m * 1e3
-        if np.any(np.abs(values) > limit):
-            raise InputError(f"rack travel beyond the rack's +-{limit:.0f} mm", key=option)
-        return values, ["front"]
-    return values, [args.axle] if args.axle else ["front", "rear"]

@@ -37,7 +37,7 @@ def plot_lap(result, out_dir: str | Path) -> list[Path]:
 
 
 def _write(lap, gg, out_dir) -> list[Path]:
-    from fsae_mbs.report.figures import pyplot, save
+    from fsae_mbs.figures import pyplot, save
 
     plt = pyplot()
     out = Path(out_dir)

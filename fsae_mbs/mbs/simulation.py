@@ -26,7 +26,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-import fsae_mbs
+from fsae_mbs._version import __version__
 from fsae_mbs.drivers.interface import DriverInputs, VehicleState
 from fsae_mbs.errors import AssemblyError, FsaeMbsError, SimulationError
 from fsae_mbs.mbs._exudyn import exu
@@ -375,7 +375,7 @@ class Simulation:
             )
         metadata = {
             "package": "fsae_mbs",
-            "package_version": fsae_mbs.__version__,
+            "package_version": __version__,
             "exudyn_version": exu.__version__,
             "model": "multibody",
             **vehicle_metadata(self.vehicle),

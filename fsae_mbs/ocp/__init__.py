@@ -35,7 +35,7 @@ _EXPORTS = {
     "OcpSolveError": "fsae_mbs.ocp.problem",
     "StaticParameterBounds": "fsae_mbs.ocp.problem",
     "solve_min_lap_time": "fsae_mbs.ocp.problem",
-    "run_ocp": "fsae_mbs.ocp.command",
+    "run_ocp": "fsae_mbs.ocp.run",
 }
 __getattr__, __dir__ = lazy_names(__name__, _EXPORTS)
 

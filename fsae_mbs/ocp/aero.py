@@ -13,8 +13,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.io.vehicle_toml import _Table, read_toml
 from fsae_mbs.units import MM
+from fsae_mbs.vehicle.folder import _Table, read_toml
 
 AERO_MAP_FILE = "aero_map.toml"
 

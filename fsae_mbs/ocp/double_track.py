@@ -1,13 +1,13 @@
 """The :class:`~fsae_mbs.ocp.car.CarModel` of a car given as data (``template = "double_track"``).
 
-:func:`car_from_double_track` turns a :class:`~fsae_mbs.io.double_track.DoubleTrackVehicle`
+:func:`car_from_double_track` turns a :class:`~fsae_mbs.vehicle.double_track.DoubleTrackVehicle`
 into the OCP's car: its numbers, its :class:`SimplePacejkaForces` tyre, and either
 
 - the plain car: constant downforce and drag (ClA at the centre of pressure, CdA at the
   centre of mass), no ride-height change, and a roll-balance meta-model
   (:func:`roll_balance_metamodels`) that shares the lateral load transfer between the
   axles by the car's roll balance; or
-- a published heave-spring case (:class:`~fsae_mbs.io.double_track.HeaveSpringCase`): its
+- a published heave-spring case (:class:`~fsae_mbs.vehicle.double_track.HeaveSpringCase`): its
   heave-spring meta-model and ride-height aero map, turned from the source's SAE axes
   (z down, loads negative, mm) into ISO 8855 and SI (:func:`heave_case_metamodels`,
   :func:`heave_case_aero_map`), with the case's free-parameter bounds
@@ -86,7 +86,7 @@ class SimplePacejkaForces:
 
 
 def double_track_car(vehicle) -> DoubleTrackCar:
-    """The OCP's numbers of a :class:`~fsae_mbs.io.double_track.DoubleTrackVehicle`.
+    """The OCP's numbers of a :class:`~fsae_mbs.vehicle.double_track.DoubleTrackVehicle`.
 
     The path bound is on the centre of mass (the car's half width is not taken off the
     track), the drive is ``P / v`` at the rear wheels, no spinning parts, no toe, camber
@@ -281,7 +281,7 @@ def car_from_double_track(vehicle, case=None, road_friction: float = 1.0) -> Car
     vehicle : DoubleTrackVehicle
         From :func:`fsae_mbs.load_vehicle` of a ``template = "double_track"`` folder.
     case : HeaveSpringCase, optional
-        A published heave-spring case (:func:`~fsae_mbs.io.double_track.
+        A published heave-spring case (:func:`~fsae_mbs.vehicle.double_track.
         load_heave_spring_case`); default the plain car.
     road_friction : float
         Road friction relative to the tyre's data, -.

@@ -35,7 +35,7 @@ def write_plots(result, track, out_dir: str | Path, quasi_static=None) -> list[P
     list of Path
         The files written.
     """
-    from fsae_mbs.report.figures import pyplot, save
+    from fsae_mbs.figures import pyplot, save
 
     plt = pyplot()
 

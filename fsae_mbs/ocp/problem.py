@@ -952,7 +952,7 @@ def as_car_model(vehicle_or_car, **options) -> CarModel:
         if options:
             raise InputError(f"{', '.join(options)}: give them in the CarModel itself")
         return vehicle_or_car
-    from fsae_mbs.io.double_track import DoubleTrackVehicle
+    from fsae_mbs.vehicle.double_track import DoubleTrackVehicle
 
     if isinstance(vehicle_or_car, DoubleTrackVehicle):
         from fsae_mbs.ocp.double_track import car_from_double_track

@@ -15,7 +15,7 @@ import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fsae_mbs.report.figures import pyplot
+from fsae_mbs.figures import pyplot
 
 FIGURE_DPI = 110
 A4_LANDSCAPE_IN = (11.69, 8.27)

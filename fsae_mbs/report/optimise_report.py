@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.report.figures import pyplot, save
+from fsae_mbs.figures import pyplot, save
 from fsae_mbs.report.study_report import _STYLE, _html_table, _image
 from fsae_mbs.studies.surrogates import LABELS
 

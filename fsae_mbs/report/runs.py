@@ -3,7 +3,7 @@
 For each set-up: the Ackermann test (tau_s), the step-steer series at 50 km/h and the
 constant-radius test (the two K_us methods), and the constant-radius test once more on a
 copy of the car whose tyre has no camber sensitivity (the camber part of the understeer
-budget). The numbers are those of :mod:`fsae_mbs.report.understeer`; SI inside, units in
+budget). The numbers are those of :mod:`fsae_mbs.events.steady_state_analysis`; SI inside, units in
 the keys.
 
 Every layer takes its tyre from ``vehicle.tyre``, so the camber-free car is the same car
@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fsae_mbs.report import understeer
+from fsae_mbs.events import steady_state_analysis as understeer
 from fsae_mbs.units import KPH
 
 #: The report's runs, by key: (event name, which copy of the car: see :func:`car_variants`).

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.report.figures import pyplot, save
+from fsae_mbs.figures import pyplot, save
 from fsae_mbs.studies.answers import best_cases
 from fsae_mbs.studies.pareto import pareto_mask
 from fsae_mbs.studies.store import case_columns

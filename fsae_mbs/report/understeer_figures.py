@@ -10,8 +10,8 @@ import math
 
 import numpy as np
 
-from fsae_mbs.report import understeer
-from fsae_mbs.report.figures import pyplot
+from fsae_mbs.events import steady_state_analysis as understeer
+from fsae_mbs.figures import pyplot
 from fsae_mbs.report.runs import measured_yaw_rate_gain
 from fsae_mbs.units import KPH, G
 

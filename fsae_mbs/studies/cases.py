@@ -111,7 +111,7 @@ def vehicle_files_hash(folder: Path) -> str:
 def case_id(files_hash: str, setup: dict, road_friction, analysis: AnalysisSpec) -> str:
     """The id of a case: a hash of the vehicle files, the set-up values, the road, the
     analysis and the package version (the set-up's name does not count)."""
-    from fsae_mbs import __version__
+    from fsae_mbs._version import __version__
 
     values = {k: v for k, v in setup.items() if k != "name"}
     data = {
@@ -130,9 +130,9 @@ def evaluate(task: CaseTask) -> CaseRecord:
 
     The worker function of every executor (process pool, Dask).
     """
-    from fsae_mbs.io.vehicle_toml import load_vehicle
     from fsae_mbs.studies.analyses import run_analysis
     from fsae_mbs.vehicle import Setup
+    from fsae_mbs.vehicle.folder import load_vehicle
 
     started = time.perf_counter()
     worker = f"{socket.gethostname()}:{os.getpid()}"

@@ -27,7 +27,7 @@ from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 
 #: Modules the fork server imports once, so that each case starts warm: always, and by
 #: the kind of analysis the cases run.
-PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.io.vehicle_toml", "fsae_mbs.tyre")
+PRELOAD = ("fsae_mbs.studies.cases", "fsae_mbs.vehicle.folder", "fsae_mbs.tyre")
 PRELOAD_BY_KIND = {
     "event": ("fsae_mbs.events.registry", "fsae_mbs.mbs.simulation", "fsae_mbs.mbs._exudyn"),
     "lap": (

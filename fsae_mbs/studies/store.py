@@ -97,7 +97,7 @@ def evaluate_record(study: Study, metrics: dict, passed: bool) -> dict:
 
 def row(study: Study, record: CaseRecord, files_hash: str) -> dict:
     """One store row of a case's record."""
-    from fsae_mbs import __version__
+    from fsae_mbs._version import __version__
 
     passed = record.status == "passed"
     has_outcome = record.status in ("passed", "failed")

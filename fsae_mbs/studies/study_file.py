@@ -363,7 +363,7 @@ def study_from_dict(data: dict, source: Path) -> Study:
 
 def _vehicle(table: Table, folder: Path):
     """``[vehicle]``: the folder, the base set-up (the file's or the folder's) and the road."""
-    from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
+    from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
     table.known("folder", "setup", "road_friction")
     vehicle_dir = _path(table, "folder", folder)

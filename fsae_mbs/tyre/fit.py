@@ -6,8 +6,8 @@ Two kinds of fit share one solver (:func:`least_squares_fit`):
   slip at the peak, cornering stiffness, inclination of peak grip, ...), each a
   :class:`Target` with a value and tolerance or an allowed range. This is how a
   plausible tyre is made when no test data exist. A TOML file describes the problem
-  (:func:`load_problem`); ``python -m fsae_mbs.tyre.fit FILE.toml`` (or
-  ``fsae-mbs tyre-fit FILE.toml``) runs it and writes the ``.tir`` file.
+  (:func:`load_problem`); ``fsae-mbs tyre-fit FILE.toml`` runs it and writes the
+  ``.tir`` file.
 - :func:`fit_forces`: measured forces (Fx, Fy at given Fz, kappa, alpha, gamma), the
   usual fit of a tyre-test data set.
 
@@ -46,7 +46,6 @@ With ``relative_to_pressure_kpa`` a target is the ratio of the quantity at
 from __future__ import annotations
 
 import math
-import sys
 import tomllib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -526,29 +525,3 @@ def run(
     )
     rows = report(Pac2002Tyre.from_tir(written), problem.targets)
     return written, rows, result
-
-
-def execute(args) -> int:
-    """Run the fit of parsed arguments (problem, out, no_fit) and print the table."""
-    written, rows, result = run(args.problem, args.out, args.no_fit)
-    if result is not None:
-        print(f"least_squares: {result.message} ({result.evaluations} evaluations)")
-    print(f"wrote {written}")
-    print("| target | value | achieved |\n|---|---|---|")
-    for name, target, achieved in rows:
-        print(f"| {name} | {target} | {achieved} |")
-    return 0
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m fsae_mbs.tyre.fit PROBLEM.toml [--out FILE.tir] [--no-fit]``.
-
-    The same command as ``fsae-mbs tyre-fit`` (:mod:`fsae_mbs.tyre.cli`).
-    """
-    from fsae_mbs.cli import main as fsae_mbs_main
-
-    return fsae_mbs_main(["tyre-fit", *(sys.argv[1:] if argv is None else argv)])
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

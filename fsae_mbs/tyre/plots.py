@@ -14,7 +14,7 @@ DEG = np.pi / 180.0
 
 
 def _figure():
-    from fsae_mbs.report.figures import pyplot
+    from fsae_mbs.figures import pyplot
 
     plt = pyplot()
 
@@ -24,7 +24,7 @@ def _figure():
 
 
 def _save(fig, folder: Path, name: str) -> Path:
-    from fsae_mbs.report.figures import save
+    from fsae_mbs.figures import save
 
     return save(fig, folder / name)
 

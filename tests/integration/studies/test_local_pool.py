@@ -88,7 +88,7 @@ def test_the_best_setup_file_loads_and_holds_the_best_case(toy_study, tmp_path):
     assert best.rear == load_setup(REPO / "vehicles/fsae_reference/setups/baseline.toml").rear
     names = {f.name for f in files}
     assert {"summary.html", "pareto.png", "effects_min_score.png"} <= names
-    from fsae_mbs.studies.cli import show_lines
+    from fsae_mbs.cli.study import show_lines
 
     text = "\n".join(show_lines(tmp_path / "out"))
     best_id = StudyReader(tmp_path / "out").table().sort_values("min:score")["case_id"].iloc[0]
@@ -157,7 +157,7 @@ def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
 def test_the_understeer_report_takes_a_studys_base_and_best_setups(toy_study, tmp_path):
     """``report understeer --study DIR``: the study's base set-up, then the best set-up of
     each objective (toy_analysis.score is least at -1 deg camber and 90 kPa of the levels)."""
-    from fsae_mbs.report.cli import study_setups
+    from fsae_mbs.cli.report import study_setups
 
     study = load_study(toy_study())
     run_study(study, tmp_path / "out", LocalPool(2), progress=False)

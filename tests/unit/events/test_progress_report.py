@@ -3,8 +3,8 @@ stays, decided by its status) and the one-table summary."""
 
 import io
 
+from fsae_mbs.events.overview import summary_lines
 from fsae_mbs.events.progress import EventDone, Progress
-from fsae_mbs.events.report import summary_lines
 from fsae_mbs.result import Outcome, Status
 
 

@@ -11,7 +11,7 @@ import pytest
 from support import reference_data
 
 from fsae_mbs.cli import main
-from fsae_mbs.lapsim.command import parse_variation
+from fsae_mbs.cli.lap_command import parse_variation
 
 REPO = Path(__file__).resolve().parents[3]
 VEHICLE = REPO / "vehicles" / "fsae_reference"

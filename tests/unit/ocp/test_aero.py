@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.io.vehicle_toml import load_vehicle
 from fsae_mbs.ocp.aero import AERO_MAP_FILE, load_aero_map
+from fsae_mbs.vehicle.folder import load_vehicle
 
 REPO = Path(__file__).resolve().parents[3]
 VEHICLE_DIR = REPO / "vehicles" / "fsae_reference"

@@ -9,10 +9,10 @@ import pytest
 
 ca = pytest.importorskip("casadi")
 
-from fsae_mbs.io.vehicle_toml import load_vehicle  # noqa: E402
 from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels  # noqa: E402
 from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings  # noqa: E402
 from fsae_mbs.track import Track  # noqa: E402
+from fsae_mbs.vehicle.folder import load_vehicle  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
 

@@ -20,9 +20,9 @@ import pytest
 from support import reference_data
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.io.double_track import DoubleTrackVehicle, load_heave_spring_case
-from fsae_mbs.io.vehicle_toml import load_vehicle
 from fsae_mbs.vehicle import Vehicle
+from fsae_mbs.vehicle.double_track import DoubleTrackVehicle, load_heave_spring_case
+from fsae_mbs.vehicle.folder import load_vehicle
 
 REPO = Path(__file__).resolve().parents[3]
 F1 = REPO / "vehicles" / "f1_limebeer2014"

@@ -19,11 +19,11 @@ from support import reference_data
 
 pytest.importorskip("casadi")
 
-from fsae_mbs.io.vehicle_toml import load_vehicle  # noqa: E402
 from fsae_mbs.lapsim.lap import simulate_lap  # noqa: E402
 from fsae_mbs.ocp.car import car_from_vehicle  # noqa: E402
 from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings  # noqa: E402
 from fsae_mbs.track import load_track  # noqa: E402
+from fsae_mbs.vehicle.folder import load_vehicle  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
 

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.io.vehicle_toml import load_vehicle
 from fsae_mbs.ocp.metamodel import TERM_NAMES, fit_axle_metamodel, fit_quadratic
+from fsae_mbs.vehicle.folder import load_vehicle
 
 REPO = Path(__file__).resolve().parents[3]
 

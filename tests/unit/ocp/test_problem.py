@@ -20,7 +20,6 @@ from support import reference_data
 pytest.importorskip("casadi")
 
 from fsae_mbs.errors import InputError  # noqa: E402
-from fsae_mbs.io.vehicle_toml import load_vehicle  # noqa: E402
 from fsae_mbs.lapsim.lap import simulate_lap  # noqa: E402
 from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels  # noqa: E402
 from fsae_mbs.ocp.problem import (  # noqa: E402
@@ -32,6 +31,7 @@ from fsae_mbs.ocp.problem import (  # noqa: E402
     solve_min_lap_time,
 )
 from fsae_mbs.track import Track, load_track  # noqa: E402
+from fsae_mbs.vehicle.folder import load_vehicle  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[3]
 FSG = reference_data("tracks", "amz_fssim_FSG_centreline.csv")

@@ -53,9 +53,9 @@ def register(subparsers) -> None:
 
 
 def run_understeer(args: argparse.Namespace) -> int:
-    from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
     from fsae_mbs.report import understeer_report
     from fsae_mbs.report.runs import run_setup
+    from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
     setups = [load_setup(path) for path in args.setup]
     if args.study:

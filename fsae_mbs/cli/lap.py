@@ -82,7 +82,7 @@ def _run_lap(args: argparse.Namespace) -> int:
     import json
     import sys
 
-    from fsae_mbs.lapsim.command import format_report, run_lap_command
+    from fsae_mbs.cli.lap_command import format_report, run_lap_command
 
     report = run_lap_command(**common_arguments(args), vary=args.vary, workers=args.workers)
     print(json.dumps(report, indent=2) if args.json else format_report(report))

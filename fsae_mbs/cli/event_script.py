@@ -5,12 +5,12 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from fsae_mbs.cli.events import common_options, run_one
+from fsae_mbs.errors import FsaeMbsError
+
 
 def main(name: str, default_vehicle: Path, argv: list[str] | None = None) -> int:
     """Run event ``name`` from the command line (``--quick``, ``--setup``, ``--out``)."""
-    from fsae_mbs.errors import FsaeMbsError
-    from fsae_mbs.events.cli import common_options, run_one
-
     parser = argparse.ArgumentParser(description=f"FSAE {name} test on the full-vehicle model")
     common_options(parser, default_vehicle)
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")

@@ -1,45 +1,30 @@
 """The ``fsae-mbs`` command: one entry point, one module per subcommand.
 
-Each subcommand lives beside the code it drives (``fsae_mbs/<room>/cli.py``) and offers
-``register(subparsers)``; those modules import only argparse at module level, so that
-``fsae-mbs lap`` never pays for Exudyn.
+Every subcommand module (``fsae_mbs/cli/<command>.py``) offers ``register(subparsers)``
+and imports only argparse at module level; the work of a command loads inside its
+handler, so that ``fsae-mbs lap`` never pays for Exudyn. The command line is the top floor
+of the package: nothing below it imports it.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 
+from fsae_mbs.cli import events, hardpoints, kinematics, lap, ocp, report, static, study, tyre
 from fsae_mbs.errors import FsaeMbsError
 
-#: Modules that each add one or more subcommands.
-SUBCOMMAND_MODULES = (
-    "fsae_mbs.io.cli",
-    "fsae_mbs.kinematics.cli",
-    "fsae_mbs.tyre.cli",
-    "fsae_mbs.mbs.cli",
-    "fsae_mbs.events.cli",
-    "fsae_mbs.lapsim.cli",
-    "fsae_mbs.ocp.cli",
-    "fsae_mbs.studies.cli",
-    "fsae_mbs.report.cli",
-)
+#: Modules that each add one or more subcommands, in the order ``--help`` lists them.
+SUBCOMMAND_MODULES = (hardpoints, kinematics, tyre, static, events, lap, ocp, study, report)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """Parser with every subcommand whose module is present."""
+    """Parser with every subcommand."""
     parser = argparse.ArgumentParser(
         prog="fsae-mbs", description="Formula SAE full-vehicle simulation."
     )
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in SUBCOMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as error:
-            if error.name == name:
-                continue  # that room has no command yet
-            raise
+    for module in SUBCOMMAND_MODULES:
         module.register(subparsers)
     return parser
 

@@ -21,9 +21,9 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
 from fsae_mbs.lapsim.lap import run_lap
 from fsae_mbs.track import load_track
+from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
 #: Set-up parameters the quasi-static model does not see (dampers act in transients only;
 #: static toe only moves where on the slip curve the peak is reached).

@@ -78,7 +78,7 @@ def event_name(text: str) -> str:
 
 
 def _vehicle(args):
-    from fsae_mbs.io.vehicle_toml import load_setup, load_vehicle
+    from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
     setup = load_setup(args.setup) if args.setup else None
     return load_vehicle(args.vehicle_dir, setup=setup).on_road(args.road_friction)
@@ -92,9 +92,9 @@ def _save(outcome, folder: Path) -> dict:
 
 def run_one(args) -> int:
     """Handler of ``fsae-mbs event``."""
+    from fsae_mbs.events.overview import summary_lines
     from fsae_mbs.events.progress import Progress
     from fsae_mbs.events.registry import run_event
-    from fsae_mbs.events.report import summary_lines
     from fsae_mbs.result import json_text
 
     vehicle = _vehicle(args)
@@ -120,9 +120,9 @@ def run_one(args) -> int:
 
 def run_every(args) -> int:
     """Handler of ``fsae-mbs events``."""
+    from fsae_mbs.events.overview import summary_lines, write_overview
     from fsae_mbs.events.progress import Progress
     from fsae_mbs.events.registry import run_all
-    from fsae_mbs.events.report import summary_lines, write_overview
 
     out = Path(args.out)
     vehicle = _vehicle(args)

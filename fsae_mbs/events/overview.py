@@ -14,18 +14,6 @@ from fsae_mbs.result import Outcome, Status, json_text
 VERDICT = {Status.PASSED: "pass", Status.FAILED: "FAIL", Status.ERROR: "ERROR"}
 
 
-def number(value, pattern: str) -> str:
-    """``value`` formatted by ``pattern``, or "-" when there is none."""
-    return "-" if value is None else pattern.format(value)
-
-
-def per_item(label: str, values, pattern: str) -> str:
-    """``label`` then each ``item value`` of a per-wheel (or per-item) table."""
-    if not values:
-        return f"{label} -"
-    return f"{label} " + " ".join(f"{k} {number(v, pattern)}" for k, v in values.items())
-
-
 def key_figures(name: str, summary: dict) -> str:
     """The event's key figures for the table (a user's event file with the generic
     analysis: its own; "" for an event the registry does not know)."""

@@ -27,9 +27,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _run(args: argparse.Namespace) -> int:
     import sys
 
-    from fsae_mbs.io.vehicle_toml import load_vehicle
     from fsae_mbs.mbs.static import run_static
     from fsae_mbs.result import json_text
+    from fsae_mbs.vehicle.folder import load_vehicle
 
     vehicle = load_vehicle(args.vehicle_dir, setup=args.setup)
     outcome = run_static(vehicle, speed_m_per_s=args.speed)

@@ -49,9 +49,16 @@ def register(subparsers) -> None:
 
 def run_fit(args: argparse.Namespace) -> int:
     """Handler of ``fsae-mbs tyre-fit``; returns the exit code."""
-    from fsae_mbs.tyre.fit import execute
+    from fsae_mbs.tyre.fit import run  # lazy: scipy
 
-    return execute(args)
+    written, rows, result = run(args.problem, args.out, args.no_fit)
+    if result is not None:
+        print(f"least_squares: {result.message} ({result.evaluations} evaluations)")
+    print(f"wrote {written}")
+    print("| target | value | achieved |\n|---|---|---|")
+    for name, target, achieved in rows:
+        print(f"| {name} | {target} | {achieved} |")
+    return 0
 
 
 def _point(tyre, args) -> dict[str, float]:

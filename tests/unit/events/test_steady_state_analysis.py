@@ -1,6 +1,6 @@
-"""The understeer report's analysis (fsae_mbs.report.understeer) on the steady states of a
-linear bicycle model, whose figures are known in closed form (Milliken & Milliken, Race
-Car Vehicle Dynamics, ch. 5; docs/understeer_report.md):
+"""The understeer report's analysis (fsae_mbs.events.steady_state_analysis) on the steady
+states of a linear bicycle model, whose figures are known in closed form (Milliken &
+Milliken, Race Car Vehicle Dynamics, ch. 5; docs/understeer_report.md):
 
     K_us = W_f / C_f - W_r / C_r (rad/g),   delta = l / R + K_us a_y / g,
     beta = b / R - alpha_r,   alpha_r = m a_y a / (l C_r),   r = v / R.
@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from fsae_mbs.report import understeer
+from fsae_mbs.events import steady_state_analysis as understeer
 from fsae_mbs.units import KPH, G
 
 MASS, A, B, TRACK, CG_HEIGHT = 275.0, 0.80, 0.75, 1.2, 0.28

@@ -16,10 +16,10 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.errors import InputError
-from fsae_mbs.io.double_track import TEMPLATE, load_double_track, template_of
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.io.tables import parse_float, read_csv_rows, read_numeric_columns
 from fsae_mbs.units import MM
+from fsae_mbs.vehicle.double_track import TEMPLATE, load_double_track, template_of
 from fsae_mbs.vehicle.setup import Setup
 from fsae_mbs.vehicle.vehicle import (
     FSAE_ROAD_FRICTION,
@@ -56,7 +56,7 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None):
     ``vehicle.toml`` may name its template: ``"multibody"`` (the default: hardpoints, the
     full multibody car, returned as a :class:`Vehicle`) or ``"double_track"`` (a car
     without hardpoints for the optimal-control layer, returned as a
-    :class:`~fsae_mbs.io.double_track.DoubleTrackVehicle`; it takes no set-up).
+    :class:`~fsae_mbs.vehicle.double_track.DoubleTrackVehicle`; it takes no set-up).
 
     Parameters
     ----------

@@ -1,7 +1,7 @@
 """``fsae-mbs ocp``: minimum-lap-time optimal control from the command line.
 
 Only argparse is imported at module level (the ``fsae-mbs`` rule); CasADi and the models
-load inside the handler (:mod:`fsae_mbs.ocp.command`). Frame and units: as
+load inside the handler (:mod:`fsae_mbs.ocp.run`). Frame and units: as
 :mod:`fsae_mbs.ocp.problem`; the report's keys carry their units.
 """
 
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 
-from fsae_mbs.lapsim.cli import add_common_arguments, common_arguments
+from fsae_mbs.cli.lap import add_common_arguments, common_arguments
 
 
 def register(subparsers) -> None:
@@ -55,7 +55,7 @@ def _run(args: argparse.Namespace) -> int:
     import json
     import sys
 
-    from fsae_mbs.ocp.command import format_report, run_ocp_command
+    from fsae_mbs.cli.ocp_command import format_report, run_ocp_command
 
     report = run_ocp_command(
         **common_arguments(args),

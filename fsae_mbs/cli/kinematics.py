@@ -61,6 +61,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handle ``fsae-mbs kinematics``; returns the exit code."""
-    from fsae_mbs.kinematics import report
+    from fsae_mbs.cli.kinematics_command import run_kinematics_command  # lazy: numpy, scipy
 
-    return report.run_cli(args)
+    return run_kinematics_command(args)
