@@ -1,0 +1,94 @@
+"""Plug-in registries: events, vehicle templates and tyre models found through entry points.
+
+A team's own package adds an event, a car template or a tyre model without editing this
+one, by declaring an entry point in its ``pyproject.toml``, as pytest finds its plug-ins::
+
+    [project.entry-points."fsae_mbs.events"]
+    hairpin = "team_events.hairpin"            # a module declaring an event
+
+    [project.entry-points."fsae_mbs.vehicle_templates"]
+    kart = "team_cars.kart:load_kart"          # a loader of a vehicle folder
+
+    [project.entry-points."fsae_mbs.tyre_models"]
+    MF52 = "team_tyres.mf52:Mf52Tyre"          # a tyre class with ``from_file``
+
+fsae_mbs registers its own events, templates and tyres the same way (its
+``pyproject.toml``), so a plug-in is a peer, not a patch. Nothing is imported until a
+name is loaded: listing the names reads package metadata only.
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass
+from functools import cache
+from importlib.metadata import EntryPoint, entry_points
+
+from fsae_mbs.errors import InputError
+
+#: Entry-point group of each kind of plug-in.
+EVENTS_GROUP = "fsae_mbs.events"
+TEMPLATES_GROUP = "fsae_mbs.vehicle_templates"
+TYRE_MODELS_GROUP = "fsae_mbs.tyre_models"
+
+
+@dataclass(frozen=True)
+class Registry:
+    """The plug-ins of one entry-point group.
+
+    Parameters
+    ----------
+    group : str
+        Entry-point group, e.g. :data:`EVENTS_GROUP`.
+    kind : str
+        What one plug-in is, for messages ("event", "vehicle template", "tyre model").
+    """
+
+    group: str
+    kind: str
+
+    def names(self) -> tuple[str, ...]:
+        """Every registered name, in the order the installed packages declare them."""
+        return tuple(_entry_points(self.group))
+
+    def __contains__(self, name: str) -> bool:
+        return name in _entry_points(self.group)
+
+    def entry_point(self, name: str, key: str | None = None) -> EntryPoint:
+        """The entry point of ``name``.
+
+        Raises
+        ------
+        InputError
+            For a name nobody registered: the message lists the registered names and the
+            nearest one; ``key`` names the file key or option that gave the name.
+        """
+        found = _entry_points(self.group)
+        if name in found:
+            return found[name]
+        known = ", ".join(found) or "none"
+        near = difflib.get_close_matches(name, list(found), n=1)
+        hint = f"; did you mean {near[0]!r}?" if near else ""
+        raise InputError(
+            f"unknown {self.kind} {name!r} (registered: {known}){hint}", key=key or name
+        )
+
+    def load(self, name: str, key: str | None = None):
+        """The object ``name`` refers to (a module, class or function), imported now."""
+        return self.entry_point(name, key).load()
+
+
+@cache
+def _entry_points(group: str) -> dict[str, EntryPoint]:
+    """Name -> entry point of a group (read once per process: metadata scans are slow)."""
+    return {point.name: point for point in entry_points(group=group)}
+
+
+def refresh() -> None:
+    """Forget the entry points read so far (after installing a plug-in in this process)."""
+    _entry_points.cache_clear()
+
+
+EVENTS = Registry(EVENTS_GROUP, "event")
+TEMPLATES = Registry(TEMPLATES_GROUP, "vehicle template")
+TYRE_MODELS = Registry(TYRE_MODELS_GROUP, "tyre model")
