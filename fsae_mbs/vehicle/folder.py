@@ -11,6 +11,7 @@ vehicle is ever returned.
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +41,7 @@ from fsae_mbs.vehicle.vehicle import (
 #: Rotation from a declared file frame to the ISO 8855 vehicle frame.
 FRAMES = {"adams": np.diag([-1.0, -1.0, 1.0]), "iso": np.eye(3)}
 SYMMETRIES = {"left/right": True, "single": False}
+INERTIA_REFERENCES = ("centre_of_mass", "origin")
 AXES_MM = ("x_mm", "y_mm", "z_mm")
 VEHICLE_FILE = "vehicle.toml"
 BASELINE_SETUP = Path("setups") / "baseline.toml"
@@ -163,21 +165,26 @@ def read_hardpoint_csv(path: Path, rotation: np.ndarray) -> dict[str, Hardpoint]
 
 def _read_mass(table: Table, rotation: np.ndarray) -> MassProperties:
     """Mass properties given in the hardpoint tables' frame (``rotation`` to the vehicle
-    frame), mm and kg mm^2; products of inertia listed as integrals, as Adams does."""
+    frame), mm and kg mm^2; products of inertia listed as integrals, as Adams does.
+
+    The inertia is about the centre of mass (``inertia_reference = "centre_of_mass"``) or
+    about the file frame's origin (``"origin"``, as Adams lists it): then the parallel-axis
+    terms of ``total_mass_kg`` at ``centre_of_mass_mm`` are removed, so that changing
+    either changes the inertia about the centre of mass, and a warning says so.
+    """
     table.known(
         "total_mass_kg", "centre_of_mass_mm", "inertia_reference", "inertia_kg_mm2",
         "unsprung_mass_per_corner_kg", "wheel_spin_inertia_kg_m2",
     )  # fmt: skip
     mass = table.positive("total_mass_kg")
-    centre = rotation @ np.array(table.numbers("centre_of_mass_mm", 3)) * MM
-    ixx, iyy, izz, ixy, iyz, izx = (value * MM**2 for value in table.numbers("inertia_kg_mm2", 6))
-    # Adams lists products of inertia as integrals (the tensor holds their negatives).
-    listed = np.array([[ixx, -ixy, -izx], [-ixy, iyy, -iyz], [-izx, -iyz, izz]])
-    inertia = rotation @ listed @ rotation.T
-    if table.string("inertia_reference", choices=("origin", "centre_of_mass")) == "origin":
+    centre = np.array(table.numbers("centre_of_mass_mm", 3)) * MM
+    inertia = _tensor_of_listed(table.numbers("inertia_kg_mm2", 6))
+    if table.string("inertia_reference", choices=INERTIA_REFERENCES) == "origin":
         inertia = inertia - mass * (centre @ centre * np.eye(3) - np.outer(centre, centre))
+        _warn_origin_inertia(table, inertia)
     if np.any(np.linalg.eigvalsh(inertia) <= 0.0):
         table.fail("inertia_kg_mm2", "not positive definite about the centre of mass")
+    centre, inertia = rotation @ centre, rotation @ inertia @ rotation.T
     centre.setflags(write=False)
     inertia.setflags(write=False)
     unsprung = table.positive("unsprung_mass_per_corner_kg")
@@ -185,6 +192,30 @@ def _read_mass(table: Table, rotation: np.ndarray) -> MassProperties:
         table.fail("unsprung_mass_per_corner_kg", "four corners weigh more than the car")
     return MassProperties(
         mass, centre, inertia, unsprung, table.positive("wheel_spin_inertia_kg_m2")
+    )
+
+
+def _tensor_of_listed(values: list[float]) -> np.ndarray:
+    """The inertia tensor, kg m^2, of ``Ixx, Iyy, Izz, Ixy, Iyz, Izx`` in kg mm^2."""
+    ixx, iyy, izz, ixy, iyz, izx = (value * MM**2 for value in values)
+    # Adams lists products of inertia as integrals (the tensor holds their negatives).
+    return np.array([[ixx, -ixy, -izx], [-ixy, iyy, -iyz], [-izx, -iyz, izz]])
+
+
+def _warn_origin_inertia(table: Table, about_centre: np.ndarray) -> None:
+    """Say what an inertia about the origin does when the mass or its centre is changed."""
+    listed = about_centre / MM**2
+    values = [listed[0, 0], listed[1, 1], listed[2, 2], -listed[0, 1], -listed[1, 2]]
+    values.append(-listed[2, 0])
+    warnings.warn(
+        f'{table.file}: [mass] inertia_reference = "origin": the inertia about the centre '
+        "of mass is the listed tensor less the parallel-axis terms of total_mass_kg at "
+        "centre_of_mass_mm, so changing either changes the yaw, pitch and roll inertia. "
+        "To keep today's inertia while changing them, write it about the centre of mass: "
+        'inertia_reference = "centre_of_mass" and inertia_kg_mm2 = '
+        f"[{', '.join(f'{value:.12g}' for value in values)}]",
+        UserWarning,
+        stacklevel=2,
     )
 
 

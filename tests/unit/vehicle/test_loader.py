@@ -30,11 +30,47 @@ def test_fsae_reference_mass_and_geometry(reference_vehicle):
 
 
 def test_inertia_is_taken_about_the_centre_of_mass(reference_vehicle):
-    # Removing the parallel-axis terms from the listed origin tensor gives about
+    # Removing the parallel-axis terms from the source's origin tensor gives about
     # Ixx 40.0, Iyy 185.0, Izz 195.0 kg m^2 about the centre of mass, products near zero.
     inertia = reference_vehicle.mass.inertia_kg_m2
     np.testing.assert_allclose(np.diag(inertia), [40.0, 185.0, 195.0], atol=0.01)
     assert np.max(np.abs(inertia - np.diag(np.diag(inertia)))) < 0.01
+
+
+#: The source's tensor about the origin of the Adams frame (docs/fsae_reference.md), kg mm^2.
+SOURCE_ORIGIN_INERTIA = (
+    "[5.7183132261e7, 8.607411095e8, 8.5355796004e8, 7.56e-10, 0.0, 1.0636880734e8]"
+)
+
+
+def test_a_heavier_car_keeps_its_inertia_about_the_centre_of_mass(car_copy, reference_vehicle):
+    """Guards against a mass change moving the inertia: with the tensor stored about the
+    origin, 275 -> 290 kg gave Izz 195.0 -> 159.1, Iyy 185.0 -> 148.1 kg m^2 about the
+    centre of mass; the reference car now stores it about the centre of mass."""
+    _edit(car_copy / "vehicle.toml", "total_mass_kg = 275.0", "total_mass_kg = 290.0")
+    heavier = load_vehicle(car_copy)
+    assert heavier.mass.total_mass_kg == 290.0
+    np.testing.assert_array_equal(heavier.mass.inertia_kg_m2, reference_vehicle.mass.inertia_kg_m2)
+
+
+def test_an_origin_inertia_still_loads_and_warns_what_a_mass_change_does(
+    car_copy, reference_vehicle
+):
+    """Guards the reading of ``inertia_reference = "origin"`` files (the source's form):
+    the same car as the centre-of-mass numbers, to rounding, and a warning that the mass
+    and centre of mass then set the inertia, with the numbers to paste instead."""
+    toml = car_copy / "vehicle.toml"
+    _edit(toml, 'inertia_reference = "centre_of_mass"', 'inertia_reference = "origin"')
+    text = toml.read_text()
+    listed = re.search(r"^inertia_kg_mm2 = (\[.*\])$", text, re.MULTILINE).group(1)
+    _edit(toml, f"inertia_kg_mm2 = {listed}", f"inertia_kg_mm2 = {SOURCE_ORIGIN_INERTIA}")
+    with pytest.warns(UserWarning, match="changing either changes") as caught:
+        origin = load_vehicle(car_copy)
+    assert "vehicle.toml" in str(caught[0].message)
+    assert 'inertia_reference = "centre_of_mass"' in str(caught[0].message)
+    np.testing.assert_allclose(
+        origin.mass.inertia_kg_m2, reference_vehicle.mass.inertia_kg_m2, rtol=0, atol=1e-9
+    )
 
 
 def test_sprung_and_unsprung_parts_add_up(reference_vehicle):
@@ -170,7 +206,7 @@ def test_iso_frame_tables_load_to_the_same_car(car_copy):
         path.write_text("\n".join(lines) + "\n")
     _edit(car_copy / "vehicle.toml", 'frame = "adams"', 'frame = "iso"')
     _edit(car_copy / "vehicle.toml", "[1547.5, 0.0, 249.9646]", "[-1547.5, -0.0, 249.9646]")
-    _edit(car_copy / "vehicle.toml", "0.0, 1.0636880734e8]", "-0.0, -1.0636880734e8]")
+    _edit(car_copy / "vehicle.toml", "0.0, -6752.7475]", "-0.0, 6752.7475]")
     iso, adams = load_vehicle(car_copy), load_vehicle(REFERENCE_CAR)
     np.testing.assert_allclose(iso.mass.centre_of_mass_m, adams.mass.centre_of_mass_m)
     np.testing.assert_allclose(iso.mass.inertia_kg_m2, adams.mass.inertia_kg_m2, atol=1e-9)
