@@ -182,6 +182,12 @@ class Pac2002Tyre:
         return cls(load_tir(path))
 
     @classmethod
+    def from_file(cls, path: str | Path) -> Pac2002Tyre:
+        """:meth:`from_tir`, under the name every file-read tyre model carries
+        (:mod:`fsae_mbs.tyre.model`)."""
+        return cls.from_tir(path)
+
+    @classmethod
     def from_coefficients(
         cls,
         coefficients: dict[str, float],

@@ -115,6 +115,11 @@ class SimplePacejkaTyre:
         except ValueError as error:
             raise InputError(f"not a number ({error})", file=file) from None
 
+    @property
+    def unloaded_radius(self) -> float:
+        """Free radius, m: ``radius_m`` (the model has no vertical compliance)."""
+        return self.radius_m
+
     def with_road_friction(self, factor: float) -> SimplePacejkaTyre:
         """The same tyre on a road of ``factor`` times the friction (scales both peaks)."""
         return dataclasses.replace(self, road_friction=self.road_friction * float(factor))

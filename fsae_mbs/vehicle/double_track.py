@@ -2,11 +2,13 @@
 
 A vehicle folder whose ``vehicle.toml`` says ``template = "double_track"`` carries only
 what the optimal-control layer's double-track model needs (mass, axles, aero, a
-constant-power drive, brakes, limits and a :class:`~fsae_mbs.tyre.simple_pacejka.
-SimplePacejkaTyre`); :func:`load_double_track` reads it into a frozen
-:class:`DoubleTrackVehicle`, refusing a folder that lacks any of it (the error names the
-file and the dotted key). An optional ``heave_spring_case.toml`` beside it holds a
-published suspension/aero case (:func:`load_heave_spring_case`).
+constant-power drive, brakes, limits and a tyre given as numbers, whose ``[tyre] model``
+is a registered tyre model, default ``simple_pacejka``: a :class:`~fsae_mbs.tyre.
+simple_pacejka.SimplePacejkaTyre`, or a subclass of it, since the optimal-control layer
+reads its peaks); :func:`load_double_track` reads it into a frozen
+:class:`DoubleTrackVehicle`, refusing a folder that lacks any of it or is given a set-up
+(the error names the file and the dotted key). An optional ``heave_spring_case.toml``
+beside it holds a published suspension/aero case (:func:`load_heave_spring_case`).
 
 Frame ISO 8855 (x forward, y left, z up); SI units; key names carry their units. The
 case file and its tables keep the source's SAE axes (z down), as the file says; the
@@ -25,7 +27,6 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.schema import Table
 
-TEMPLATE = "double_track"
 HEAVE_CASE_FILE = "heave_spring_case.toml"
 
 
@@ -58,7 +59,7 @@ class DoubleTrackVehicle:
     min_speed_m_per_s, max_speed_m_per_s : float
     max_steer_rad : float
     tyre : SimplePacejkaTyre
-        The tyre of all four wheels.
+        The tyre of all four wheels (built by the ``[tyre] model``).
     """
 
     name: str
@@ -96,13 +97,10 @@ class DoubleTrackVehicle:
         return self
 
 
-def template_of(data: Table) -> str:
-    """The template a ``vehicle.toml`` names (``"multibody"`` when it names none)."""
-    return data.string("template", default="multibody", choices=("multibody", TEMPLATE))
-
-
-def load_double_track(folder: str | Path, data: Table | None = None) -> DoubleTrackVehicle:
-    """Read a ``template = "double_track"`` vehicle folder.
+def load_double_track(
+    folder: str | Path, data: Table | None = None, setup=None
+) -> DoubleTrackVehicle:
+    """Read a ``template = "double_track"`` vehicle folder (the ``double_track`` template).
 
     Parameters
     ----------
@@ -110,15 +108,19 @@ def load_double_track(folder: str | Path, data: Table | None = None) -> DoubleTr
         The folder holding ``vehicle.toml``.
     data : Table, optional
         The file already read.
+    setup : None
+        A double-track car has no set-up: anything but None is refused.
 
     Raises
     ------
     InputError
-        For a missing table or key (named with the file), an unknown key, or a value out of
-        its range.
+        For a set-up, a missing table or key (named with the file), an unknown key, or a
+        value out of its range.
     """
     folder = Path(folder)
     data = data or Table.read(folder / "vehicle.toml")
+    if setup is not None:
+        data.fail("template", "a double_track car takes no set-up file")
     data.known(
         "schema_version", "template", "name", "description", "mass", "axles", "aero",
         "powertrain", "brakes", "limits", "tyre",
@@ -178,28 +180,35 @@ def load_double_track(folder: str | Path, data: Table | None = None) -> DoubleTr
 
 
 def _read_tyre(table: Table):
-    from fsae_mbs.tyre.simple_pacejka import SimplePacejkaTyre
+    """``[tyre]``: the tyre its ``model`` (default ``simple_pacejka``) builds from the
+    table's other numbers (the model's ``from_dict``)."""
+    from fsae_mbs.tyre.model import DEFAULT_TABLE_MODEL, checked_tyre, tyre_model  # lazy: tyre
 
-    table.string("model", choices=("simple_pacejka",))
+    name = table.string("model", default=DEFAULT_TABLE_MODEL)
+    model = tyre_model(name, table.file, table.dotted("model"))
+    if not hasattr(model, "from_dict"):
+        table.fail("model", f"tyre model {name!r} is not given as numbers (it has no from_dict)")
     values = {key: table.value(key) for key in table.keys() if key != "model"}
     try:
-        return SimplePacejkaTyre.from_dict(values, file=table.file)
+        tyre = model.from_dict(values, file=table.file)
     except InputError as error:
         key = table.dotted(error.key) if error.key else table.name
         if "missing key" in error.problem:
-            missing = _missing_tyre_keys(values)
+            missing = _missing_tyre_keys(model, values)
             key = table.dotted(missing[0]) if missing else key
         raise InputError(error.problem, file=table.file, key=key) from None
+    return checked_tyre(tyre, name, table.file, table.dotted("model"))
 
 
-def _missing_tyre_keys(values: dict) -> list[str]:
+def _missing_tyre_keys(model: type, values: dict) -> list[str]:
+    """The required fields of a dataclass tyre ``model`` that ``values`` lacks."""
     import dataclasses
 
-    from fsae_mbs.tyre.simple_pacejka import SimplePacejkaTyre
-
+    if not dataclasses.is_dataclass(model):
+        return []
     return [
         f.name
-        for f in dataclasses.fields(SimplePacejkaTyre)
+        for f in dataclasses.fields(model)
         if f.default is dataclasses.MISSING and f.name not in values
     ]
 

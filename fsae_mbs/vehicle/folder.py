@@ -20,8 +20,8 @@ from fsae_mbs.errors import InputError
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.io.tables import parse_float, read_csv_rows, read_numeric_columns
 from fsae_mbs.units import MM
-from fsae_mbs.vehicle.double_track import TEMPLATE, load_double_track, template_of
 from fsae_mbs.vehicle.setup import Setup
+from fsae_mbs.vehicle.templates import template_loader
 from fsae_mbs.vehicle.vehicle import (
     FSAE_ROAD_FRICTION,
     REQUIRED_HARDPOINTS,
@@ -53,12 +53,14 @@ def load_setup(path: str | Path) -> Setup:
 
 
 def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None):
-    """Read a vehicle folder into a frozen :class:`Vehicle` (or a double-track car).
+    """Read a vehicle folder into the frozen vehicle of its template.
 
-    ``vehicle.toml`` may name its template: ``"multibody"`` (the default: hardpoints, the
-    full multibody car, returned as a :class:`Vehicle`) or ``"double_track"`` (a car
+    ``vehicle.toml``'s ``template`` key names a registered template
+    (:mod:`fsae_mbs.vehicle.templates`): ``"multibody"`` (the default: hardpoints, the
+    full multibody car, returned as a :class:`Vehicle`), ``"double_track"`` (a car
     without hardpoints for the optimal-control layer, returned as a
-    :class:`~fsae_mbs.vehicle.double_track.DoubleTrackVehicle`; it takes no set-up).
+    :class:`~fsae_mbs.vehicle.double_track.DoubleTrackVehicle`; it takes no set-up) or
+    one a plug-in package registers.
 
     Parameters
     ----------
@@ -70,16 +72,28 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None):
     Raises
     ------
     InputError
-        For any missing, unknown, non-numeric or out-of-range value, naming file and key.
+        For any missing, unknown, non-numeric or out-of-range value, naming file and key;
+        for an unknown template, listing the registered ones.
     """
     path = Path(path)
     folder = path.parent if path.is_file() else path
-    file = folder / VEHICLE_FILE
-    data = Table.read(file)
-    if template_of(data) == TEMPLATE:
-        if setup is not None:
-            raise InputError("a double_track car takes no set-up file", file=file, key="template")
-        return load_double_track(folder, data)
+    data = Table.read(folder / VEHICLE_FILE)
+    return template_loader(data)(folder, data, setup)
+
+
+def load_multibody(folder: Path, data: Table, setup: Setup | str | Path | None = None) -> Vehicle:
+    """The ``multibody`` template: a hardpoint vehicle folder into a frozen :class:`Vehicle`.
+
+    Parameters
+    ----------
+    folder : Path
+        The vehicle folder.
+    data : Table
+        Its ``vehicle.toml``, as read.
+    setup : Setup or path-like, optional
+        The set-up in force; default the folder's ``setups/baseline.toml``.
+    """
+    file = data.file
     data.known(
         "schema_version", "template", "name", "description", "mass", "hardpoints", "front", "rear",
         "dampers", "steering", "brakes", "powertrain", "aero", "tyre", "road",
@@ -89,9 +103,7 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None):
     rotation, hardpoints = _read_hardpoint_tables(data.table("hardpoints"), folder)
     if not isinstance(setup, Setup):
         setup = load_setup(folder / BASELINE_SETUP if setup is None else setup)
-    from fsae_mbs.tyre import Pac2002Tyre
-
-    tyre_file = _read_tyre_file(data.table("tyre"), folder)
+    tyre_file, tyre = _read_tyre(data.table("tyre"), folder)
     vehicle = Vehicle(
         name=data.string("name"),
         description=data.string("description", default=""),
@@ -105,7 +117,7 @@ def load_vehicle(path: str | Path, setup: Setup | str | Path | None = None):
         powertrain=_read_powertrain(data.table("powertrain"), folder),
         aero=_read_aero(data.table("aero")),
         tyre_file=tyre_file,
-        tyre=Pac2002Tyre.from_tir(tyre_file),
+        tyre=tyre,
         setup=setup,
         road_friction=_read_road(data),
     )
@@ -335,9 +347,14 @@ def _read_road(data: Table) -> float:
     return table.number("friction_scale", low=1e-3, high=2.0, default=FSAE_ROAD_FRICTION)
 
 
-def _read_tyre_file(table: Table, folder: Path) -> Path:
-    table.known("file")
-    return table.file_path("file", folder).resolve()
+def _read_tyre(table: Table, folder: Path):
+    """``[tyre]``: the property file and the tyre its model (``model``, optional) builds."""
+    from fsae_mbs.tyre.model import tyre_from_file  # lazy: the tyre package
+
+    table.known("file", "model")
+    path = table.file_path("file", folder).resolve()
+    model = table.string("model", default=None)
+    return path, tyre_from_file(path, model, file=table.file, key=table.dotted("model"))
 
 
 def _check_mass_against_geometry(vehicle: Vehicle, file: Path) -> None:
