@@ -38,6 +38,21 @@ LINK_WORDS = {
     "pushrod": "push rod (pushrod)",
     "droplink": "anti-roll droplink (droplink)",
 }
+#: The two points whose distance sets each link's length (``arb_lever_end`` is placed by
+#: the set-up's ``arb_rocker_lever_m`` from ``arb_bend``).
+LINK_POINTS = {
+    **dict(zip(UPRIGHT_LINKS, zip(UPRIGHT_LINK_INNER, UPRIGHT_LINK_OUTER, strict=True),
+               strict=True)),
+    "pushrod": ("prod_inboard", "prod_outboard"),
+    "droplink": ("arb_droplink", "arb_lever_end"),
+}  # fmt: skip
+
+
+def link_length_words(link: str, length_m: float) -> str:
+    """``"its length, 382.45 mm, is set by the hardpoints tierod_inner and tierod_outer"``."""
+    inner, outer = LINK_POINTS.get(link, ("?", "?"))
+    return f"its length, {length_m * 1e3:.2f} mm, is set by the hardpoints {inner} and {outer}"
+
 
 TOLERANCE_M = 1e-12  #: Newton stops when every residual (a length error, m) is below this
 MAX_ITERATIONS = 20
@@ -316,9 +331,11 @@ def _raise_assembly_error(model, drive, rack, pose, index):
     f, _ = residual_and_jacobian(model, trial, inner, sub)
     worst = int(np.argmax(np.abs(f[0, :5])))
     what = _describe_drive(sub, model) + (f", rack {rack[i] * 1e3:.1f} mm" if rack[i] else "")
+    link = UPRIGHT_LINKS[worst]
     raise AssemblyError(
-        f"the corner cannot assemble at {what}: the {LINK_WORDS[UPRIGHT_LINKS[worst]]} "
-        f"misses its length by {abs(f[0, worst]) * 1e3:.2f} mm (links cannot reach; "
+        f"the corner cannot assemble at {what}: the {LINK_WORDS[link]} cannot close, it "
+        f"misses its length by {abs(f[0, worst]) * 1e3:.2f} mm; "
+        f"{link_length_words(link, model.lengths[worst])} (links cannot reach; "
         f"{index.size} point(s) failed)"
     )
 
@@ -396,8 +413,8 @@ def rotation_to_reach(
             longest = np.sqrt(max(mean_sq + 2.0 * rho[i], 0.0))
             miss = f"too long by {(length - longest) * 1e3:.2f} mm"
         raise AssemblyError(
-            f"the {LINK_WORDS.get(link, link)} cannot reach{at}: it is {miss} "
-            f"(length {length * 1e3:.2f} mm)"
+            f"the {LINK_WORDS.get(link, link)} cannot reach{at}: it is {miss}; "
+            f"{link_length_words(link, length)}"
         )
     phi = np.arctan2(beta, alpha) + branch * np.arccos(ratio)
     return (phi + np.pi) % (2.0 * np.pi) - np.pi

@@ -10,6 +10,7 @@ vehicle is ever returned.
 
 from __future__ import annotations
 
+import difflib
 import math
 import warnings
 from pathlib import Path
@@ -24,6 +25,7 @@ from fsae_mbs.vehicle.setup import Setup
 from fsae_mbs.vehicle.templates import template_loader
 from fsae_mbs.vehicle.vehicle import (
     FSAE_ROAD_FRICTION,
+    OPTIONAL_HARDPOINTS,
     REQUIRED_HARDPOINTS,
     Aero,
     AntiRollBar,
@@ -43,6 +45,9 @@ FRAMES = {"adams": np.diag([-1.0, -1.0, 1.0]), "iso": np.eye(3)}
 SYMMETRIES = {"left/right": True, "single": False}
 INERTIA_REFERENCES = ("centre_of_mass", "origin")
 AXES_MM = ("x_mm", "y_mm", "z_mm")
+#: How far a ``single`` hardpoint may lie from the centre plane (and a pair's point must
+#: lie beyond it), mm.
+CENTRE_PLANE_TOLERANCE_MM = 0.5
 VEHICLE_FILE = "vehicle.toml"
 BASELINE_SETUP = Path("setups") / "baseline.toml"
 
@@ -140,18 +145,30 @@ def _read_hardpoint_tables(
 def read_hardpoint_csv(path: Path, rotation: np.ndarray) -> dict[str, Hardpoint]:
     """Read one hardpoint table (``name,symmetry,x_mm,y_mm,z_mm``; right side of pairs).
 
+    Every row must be a known hardpoint (:data:`REQUIRED_HARDPOINTS`,
+    :data:`OPTIONAL_HARDPOINTS`), every required one present, every ``left/right`` row on
+    the right side and every ``single`` row on the centre plane (y = 0 within
+    :data:`CENTRE_PLANE_TOLERANCE_MM`).
+
     Parameters
     ----------
     path : Path
         The CSV file.
     rotation : ndarray, shape (3, 3)
         From the file's frame to the vehicle frame.
+
+    Raises
+    ------
+    InputError
+        Naming the file, the row and the problem (an unknown name with the nearest known
+        one, a point on the wrong side with its y value).
     """
     points = {}
     for row in read_csv_rows(path, ("name", "symmetry", *AXES_MM)):
         where = f"row {row['_row']} ({row['name']})"
         if row["name"] in points:
             raise InputError("duplicate hardpoint", file=path, key=where)
+        _check_known_name(row["name"], path, where)
         if row["symmetry"] not in SYMMETRIES:
             raise InputError(
                 f"symmetry '{row['symmetry']}' is not one of {', '.join(SYMMETRIES)}",
@@ -161,18 +178,49 @@ def read_hardpoint_csv(path: Path, rotation: np.ndarray) -> dict[str, Hardpoint]
         xyz = [parse_float(row[axis], path, f"{where}, {axis}") for axis in AXES_MM]
         position = rotation @ np.array(xyz) * MM
         position.setflags(write=False)
-        points[row["name"]] = Hardpoint(position, SYMMETRIES[row["symmetry"]])
+        point = Hardpoint(position, SYMMETRIES[row["symmetry"]])
+        _check_side(point, xyz[1], path, where)
+        points[row["name"]] = point
     missing = [name for name in REQUIRED_HARDPOINTS if name not in points]
     if missing:
-        raise InputError(f"missing hardpoint(s): {', '.join(missing)}", file=path)
-    if points["wheel_center"].at("right")[1] >= 0.0:
         raise InputError(
-            "the rows give the right side: wheel_center must lie on the right "
-            "(y > 0 in an adams-frame table, y < 0 in an iso one)",
+            f"missing hardpoint(s): {', '.join(missing)} (every one of "
+            f"{', '.join(REQUIRED_HARDPOINTS)} is needed)",
             file=path,
-            key="wheel_center",
+            key=missing[0],
         )
     return points
+
+
+def _check_known_name(name: str, path: Path, where: str) -> None:
+    """Refuse a row no layer reads, naming the nearest known hardpoint."""
+    known = (*REQUIRED_HARDPOINTS, *OPTIONAL_HARDPOINTS)
+    if name in known:
+        return
+    nearest = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
+    hint = f"did you mean '{nearest[0]}'?" if nearest else f"known names: {', '.join(known)}"
+    raise InputError(f"unknown hardpoint '{name}': {hint}", file=path, key=where)
+
+
+def _check_side(point: Hardpoint, y_file_mm: float, path: Path, where: str) -> None:
+    """A left/right row on the right side (y < 0 in ISO), a single row on y = 0."""
+    y_mm = point.position[1] / MM
+    frames = "y > 0 in an adams-frame table, y < 0 in an iso one"
+    if point.paired and not y_mm < -CENTRE_PLANE_TOLERANCE_MM:
+        raise InputError(
+            f"y_mm = {y_file_mm:g} is not on the right side: 'left/right' rows give the right "
+            f"point of the pair ({frames}; the left is its mirror); check the sign of y_mm, "
+            "or [hardpoints] frame in vehicle.toml",
+            file=path,
+            key=f"{where}, y_mm",
+        )
+    if not point.paired and abs(y_mm) > CENTRE_PLANE_TOLERANCE_MM:
+        raise InputError(
+            f"y_mm = {y_file_mm:g} is off the centre plane: a 'single' point lies at y = 0 "
+            f"(within {CENTRE_PLANE_TOLERANCE_MM:g} mm); a point of a pair is 'left/right'",
+            file=path,
+            key=f"{where}, y_mm",
+        )
 
 
 def _read_mass(table: Table, rotation: np.ndarray) -> MassProperties:

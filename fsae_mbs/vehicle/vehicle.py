@@ -30,7 +30,8 @@ CORNERS = (("front", "left"), ("front", "right"), ("rear", "left"), ("rear", "ri
 #: Short corner names used in channels and reports.
 CORNER_CODES = {corner: corner[0][0] + corner[1][0] for corner in CORNERS}  # ('front','left')->'fl'
 
-#: Hardpoints every corner needs, and the extra ones of a driven rear axle (optional).
+#: Hardpoints every corner needs: each one the kinematics or the multibody model reads
+#: (``ride_height`` is the point whose height above the road is the axle's ride height).
 REQUIRED_HARDPOINTS = (
     "lca_front",
     "lca_rear",
@@ -49,8 +50,11 @@ REQUIRED_HARDPOINTS = (
     "arb_droplink",
     "arb_bend",
     "arb_center",
+    "ride_height",
     "wheel_center",
 )
+#: Hardpoints a table may list that no layer reads (the source's drive-shaft inner joint).
+OPTIONAL_HARDPOINTS = ("drive_shaft_inr",)
 
 
 def _frozen_array(values) -> np.ndarray:

@@ -8,6 +8,7 @@ sweep; a mechanism that cannot reach must say which link, never return NaN.
 from __future__ import annotations
 
 import dataclasses
+import re
 from types import MappingProxyType
 
 import numpy as np
@@ -127,8 +128,9 @@ def test_pushrod_that_cannot_reach_names_the_push_rod(reference_vehicle):
     vehicle = _with_front_points(reference_vehicle, prod_inboard=short)
     corner = CornerKinematics(vehicle, "front", "right")
     corner.sweep_bump(np.array([-0.002, 0.0, 0.002]))  # it does assemble near design
-    with pytest.raises(AssemblyError, match="push rod"):
+    with pytest.raises(AssemblyError, match="push rod") as caught:
         corner.sweep_bump(np.linspace(0.0, 0.04, 9))
+    assert "set by the hardpoints prod_inboard and prod_outboard" in str(caught.value)
 
 
 def test_travel_beyond_reach_names_a_link_and_never_returns_nan(reference_vehicle):
@@ -137,6 +139,22 @@ def test_travel_beyond_reach_names_a_link_and_never_returns_nan(reference_vehicl
         AssemblyError, match=r"cannot assemble at wheel travel 500\.0 mm.*\((lca|uca|tierod)"
     ):
         corner.sweep_bump(np.array([0.0, 0.01, 0.5]))
+
+
+def test_a_link_that_cannot_close_names_the_points_that_set_its_length(reference_vehicle):
+    """Guards the assembly message: it named the link that misses its length but not the
+    hardpoints to check; now it names the two points and the length they set."""
+    corner = CornerKinematics(reference_vehicle, "front", "left")
+    with pytest.raises(AssemblyError) as caught:
+        corner.sweep_bump(np.array([0.0, 0.5]))
+    message = str(caught.value)
+    link = re.search(r"\((lca_front|lca_rear|uca_front|uca_rear|tierod)\) cannot close", message)
+    assert link, message
+    outer, inner = LINK_ENDS[link.group(1)]
+    length_mm = corner.geometry.link_lengths[link.group(1)] * 1e3
+    assert (
+        f"its length, {length_mm:.2f} mm, is set by the hardpoints {inner} and {outer}" in message
+    )
 
 
 def test_non_finite_travel_is_an_input_error(reference_vehicle):

@@ -172,6 +172,58 @@ def test_bad_vehicle_file_names_file_key_and_problem(car_copy, file, old, new, k
         assert key in message
 
 
+def test_a_misspelled_hardpoint_row_is_named_with_the_nearest_known_name(car_copy):
+    """Guards against a misspelled row being ignored: ``uca_outter`` was dropped and then
+    reported as 'missing hardpoint(s): uca_outer'; now the row itself is refused."""
+    _edit(car_copy / "front_suspension.csv", "uca_outer,left/right", "uca_outter,left/right")
+    with pytest.raises(InputError) as caught:
+        load_vehicle(car_copy)
+    message = str(caught.value)
+    assert "front_suspension.csv" in message
+    assert "row 9 (uca_outter)" in message  # the ninth line of the file
+    assert "unknown hardpoint 'uca_outter': did you mean 'uca_outer'?" in message
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "key", "problem"),
+    [
+        # The right-side table of an adams frame has y > 0: -539 is the left point.
+        (
+            "lca_outer,left/right,763.5,529,161",
+            "lca_outer,left/right,763.5,-539,161",
+            "row 6 (lca_outer), y_mm",
+            "y_mm = -539 is not on the right side",
+        ),
+        (
+            "arb_bend,single,763.5,0,580",
+            "arb_bend,single,763.5,12,580",
+            "row 19 (arb_bend), y_mm",
+            "y_mm = 12 is off the centre plane",
+        ),
+    ],
+)
+def test_a_hardpoint_on_the_wrong_side_is_refused_at_load(car_copy, old, new, key, problem):
+    """Guards against a point on the wrong side being accepted: lca_outer at y = -539 in
+    the right-side table loaded (acceleration 5.861 s instead of 5.310 s) and showed only
+    as a tie-rod length error of the kinematics."""
+    _edit(car_copy / "front_suspension.csv", old, new)
+    with pytest.raises(InputError) as caught:
+        load_vehicle(car_copy)
+    message = str(caught.value)
+    assert "front_suspension.csv" in message and key in message and problem in message
+
+
+def test_every_hardpoint_the_model_reads_is_required_at_load(car_copy):
+    """Guards against a hardpoint the model builder reads (``ride_height``: the ride-height
+    channels and the static solver) being missing only when the model is built."""
+    _edit(car_copy / "rear_suspension.csv", "ride_height,left/right,2392.5,260.01,131\n", "")
+    with pytest.raises(InputError) as caught:
+        load_vehicle(car_copy)
+    message = str(caught.value)
+    assert "rear_suspension.csv" in message
+    assert "'ride_height': missing hardpoint(s): ride_height" in message
+
+
 def test_steering_stiffness_is_read_and_its_absence_is_a_rigid_steering(car_copy):
     # vehicle.toml [steering]: ASSUMED 800 N m/rad at the steering wheel
     steering = load_vehicle(car_copy).steering
