@@ -234,7 +234,7 @@ class Pac2002Tyre:
             raise InputError(f"unknown coefficient(s): {', '.join(unknown)}", file=self.source)
         merged = {**self.coefficients, **{k.upper(): float(v) for k, v in values.items()}}
         data = replace(self._data, coefficients=complete_coefficients(merged))
-        return Pac2002Tyre(data, self.mirrored)
+        return type(self)(data, self.mirrored)  # a subclass (a plug-in) keeps its class
 
     def with_road_friction(self, factor: float) -> Pac2002Tyre:
         """A new tyre on a road whose friction is ``factor`` times the test surface's.
@@ -257,7 +257,7 @@ class Pac2002Tyre:
         if side not in SIDES:
             raise InputError(f"side must be 'left' or 'right', got {side!r}")
         mirror = self.tyre_side not in ("SYMMETRIC", side.upper())
-        return self if mirror == self.mirrored else Pac2002Tyre(self._data, mirror)
+        return self if mirror == self.mirrored else type(self)(self._data, mirror)
 
     # -- properties ----------------------------------------------------------------
     @property
@@ -532,7 +532,7 @@ class Pac2002Tyre:
 
     def __repr__(self) -> str:
         side = f", mirrored from {self.tyre_side}" if self.mirrored else ""
-        return f"Pac2002Tyre({self.source}, FITTYP {self.fittyp}{side})"
+        return f"{type(self).__name__}({self.source}, FITTYP {self.fittyp}{side})"
 
 
 def _reject_nan(**arrays: np.ndarray) -> None:

@@ -87,3 +87,16 @@ def test_an_object_without_the_protocol_is_named_with_what_it_lacks():
     with pytest.raises(InputError, match="with_road_friction, unloaded_radius"):
         checked_tyre(Half(), "half", key="tyre.model")
     assert set(TYRE_MEMBERS) == {"evaluate", "with_road_friction", "unloaded_radius"}
+
+
+def test_a_pac2002_subclass_keeps_its_class_and_forces():
+    # a plug-in tyre model subclassing PAC2002 stays itself on another road and side
+    class TeamTyre(Pac2002Tyre):
+        pass
+
+    team, base = TeamTyre.from_file(REFERENCE_TIR), Pac2002Tyre.from_file(REFERENCE_TIR)
+    for tyre in (team.with_road_friction(0.75), team.for_side("left"), team):
+        assert type(tyre) is TeamTyre
+    out, ref = team.evaluate(1000.0, 0.05, 0.05), base.evaluate(1000.0, 0.05, 0.05)
+    assert (out.fx, out.fy, out.mz) == (ref.fx, ref.fy, ref.mz)
+    assert repr(team).startswith("TeamTyre(")
