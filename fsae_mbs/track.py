@@ -4,7 +4,8 @@ Frame: a fixed ground frame (x, y in the road plane, z up); heading from the x a
 positive anticlockwise; curvature positive in a left turn (ISO 8855: y left). Widths are
 measured from the centreline to the track edges, right and left, m.
 
-A centreline file is checked (enough points, no NaN, no duplicate point, no crossing),
+A centreline file is checked (enough points, no NaN, no duplicate point, no gap closing a
+closed loop, no crossing),
 fitted with penalised cubic smoothing splines x(u), y(u) (scipy's
 ``make_smoothing_spline``, a fixed smoothing length, periodic padding for a closed loop)
 and resampled at a uniform arc-length step, so that curvature comes from the spline's
@@ -27,6 +28,9 @@ from fsae_mbs.io.track_csv import TrackTable, read_track_table
 
 MIN_POINTS = 5  #: fewest centreline points a file may give
 DUPLICATE_TOLERANCE_M = 1e-3  #: points closer than this count as the same point
+#: A closed loop's step from its last point back to its first longer than this many times
+#: its longest other step is a gap (an open track read as closed), not part of the loop.
+CLOSING_GAP_FACTOR = 5.0
 DEFAULT_STEP_M = 0.5  #: arc-length step of a loaded track, m
 DEFAULT_SMOOTHING_M = 1.0  #: length over which the centreline fit smooths, m
 DEFAULT_WIDTH_M = 1.5  #: half-width used where a curvature table gives none, m
@@ -426,7 +430,24 @@ def check_centreline(points: np.ndarray, closed: bool, where: _RowNamer) -> None
     if bad.size:
         where.fail(bad[0], "coordinate is not a finite number")
     _check_duplicates(points, closed, where)
+    if closed:
+        _check_closing_gap(points, where)
     _check_crossings(points, closed, where)
+
+
+def _check_closing_gap(points: np.ndarray, where: _RowNamer) -> None:
+    """Refuse a closed loop whose closing step is a gap far longer than every other step."""
+    longest = float(np.hypot(*np.diff(points, axis=0).T).max())
+    gap = float(np.hypot(*(points[0] - points[-1])))
+    if gap > CLOSING_GAP_FACTOR * longest:
+        how = "add '# closed = false' to the file" if where.source else "pass closed=False"
+        where.fail(
+            len(points) - 1,
+            f"the loop closes with a gap of {gap:.1f} m from {where.row(len(points) - 1)} back "
+            f"to {where.row(0)} ({gap / longest:.0f} times the longest other step, "
+            f"{longest:.2f} m): a centreline is a closed loop unless it says otherwise; "
+            f"for an open track {how}, for a closed one give the points along the gap",
+        )
 
 
 def _check_duplicates(points: np.ndarray, closed: bool, where: _RowNamer) -> None:
@@ -468,14 +489,22 @@ def _check_crossings(points: np.ndarray, closed: bool, where: _RowNamer) -> None
 
 
 def _segments_intersect(p1, p2, q1, q2) -> np.ndarray:
-    """True where segment p1-p2 meets segment q1-q2 (touching counts), vectorised."""
+    """True where segment p1-p2 meets segment q1-q2 (touching counts), vectorised.
+
+    The orientation tests alone call any two segments of one line crossing (their cross
+    products are zero, or rounding's noise about it); their bounding boxes must overlap too.
+    """
 
     def cross(o, a, b):
         return (a[:, 0] - o[:, 0]) * (b[:, 1] - o[:, 1]) - (a[:, 1] - o[:, 1]) * (b[:, 0] - o[:, 0])
 
     d1, d2 = cross(q1, q2, p1), cross(q1, q2, p2)
     d3, d4 = cross(p1, p2, q1), cross(p1, p2, q2)
-    return (d1 * d2 <= 0.0) & (d3 * d4 <= 0.0)
+    boxes_overlap = np.all(
+        (np.maximum(p1, p2) >= np.minimum(q1, q2)) & (np.maximum(q1, q2) >= np.minimum(p1, p2)),
+        axis=1,
+    )
+    return (d1 * d2 <= 0.0) & (d3 * d4 <= 0.0) & boxes_overlap
 
 
 def _check_curvature_table(s, kappa, closed, where: _RowNamer) -> None:

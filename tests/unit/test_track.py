@@ -185,6 +185,40 @@ def test_self_crossing_is_refused_naming_the_rows(tmp_path):
     assert "segment row 61-row 2 crosses segment row 31-row 32" in str(error.value)
 
 
+def test_an_open_track_read_as_closed_is_named_a_closing_gap(tmp_path):
+    """Guards the closing-gap message: a straight of 50 points 1 m apart read as a closed
+    loop (no '# closed = false') closes with a 48.8 m step, which was reported as 'the
+    centreline crosses itself' at collinear rows that cannot cross."""
+    x = np.linspace(0.0, 48.8, 50)
+    with pytest.raises(InputError) as error:
+        load_track(write_centreline(tmp_path / "sprint.csv", x, np.zeros_like(x)))
+    message = str(error.value)
+    assert error.value.key == "row 51"  # the last point; row 2 is the first (row 1: header)
+    assert "closes with a gap of 48.8 m from row 51 back to row 2" in message
+    assert "'# closed = false'" in message and "crosses itself" not in message
+    track = load_track(
+        write_centreline(tmp_path / "open.csv", x, np.zeros_like(x), extra=("# closed = false",))
+    )
+    assert track.length_m == pytest.approx(48.8, rel=1e-6)
+
+
+def test_collinear_segments_apart_do_not_cross(tmp_path):
+    """Guards the crossing test against segments of one line: a closed rectangle 40 x 10 m
+    with a 4 x 2 m notch in its lower edge: its 40 m top edge (one step) made the search
+    compare every pair of segments, and any two of one line (rows 4-5 and 2-3) were called
+    a crossing. It is a simple loop: it turns once, 2 pi."""
+    corners = [(0, 0), (18, 0), (18, 2), (22, 2), (22, 0), (40, 0), (40, 10)]
+    points = []
+    for (x0, y0), (x1, y1) in zip(corners, corners[1:], strict=False):
+        count = round(np.hypot(x1 - x0, y1 - y0))  # 1 m steps
+        points += [(x0 + (x1 - x0) * k / count, y0 + (y1 - y0) * k / count) for k in range(count)]
+    points += [(40.0, 10.0), (0.0, 10.0)]  # the top edge: one 40 m step back to x = 0
+    points += [(0.0, 10.0 - k) for k in range(1, 10)]  # and 1 m steps down the left edge
+    x, y = np.array(points).T
+    track = load_track(write_centreline(tmp_path / "notch.csv", x, y), smoothing_m=0.5)
+    assert abs(track.total_turning_rad) == pytest.approx(2 * np.pi, abs=1e-6)
+
+
 def test_bad_values_and_headers(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text(HEADER + "\n0,0,1.5,1.5\n1,abc,1.5,1.5\n")
