@@ -91,6 +91,7 @@ nav:
   - API reference:
       - api/index.md
       - Package architecture: architecture.md
+      - Plug-ins: plugins.md
       - Vehicle, set-up, tyre and kinematics: api/vehicle.md
       - Events and the multibody model: api/events.md
       - Lap simulation and optimal control: api/laps.md

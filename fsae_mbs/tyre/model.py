@@ -85,6 +85,8 @@ class TyreModel(Protocol):
     ) -> SteadyStateForces:
         """Steady-state forces and moments, vectorised (inputs broadcast together).
 
+        A model without camber, speed or pressure terms accepts and ignores them.
+
         Parameters
         ----------
         fz : float or array
@@ -99,8 +101,6 @@ class TyreModel(Protocol):
             Longitudinal speed of the wheel centre, m/s; default the model's own.
         pressure : float or array, optional
             Inflation pressure, Pa; default the model's own.
-
-        A model without camber, speed or pressure terms accepts and ignores them.
         """
         ...
 
