@@ -12,6 +12,7 @@ import argparse
 import sys
 
 from fsae_mbs.cli import events, hardpoints, kinematics, lap, ocp, report, static, study, tyre
+from fsae_mbs.cli.exit_codes import EPILOG, add_strict_option, error_code
 from fsae_mbs.errors import FsaeMbsError
 
 #: Modules that each add one or more subcommands, in the order ``--help`` lists them.
@@ -21,22 +22,26 @@ SUBCOMMAND_MODULES = (hardpoints, kinematics, tyre, static, events, lap, ocp, st
 def build_parser() -> argparse.ArgumentParser:
     """Parser with every subcommand."""
     parser = argparse.ArgumentParser(
-        prog="fsae-mbs", description="Formula SAE full-vehicle simulation."
+        prog="fsae-mbs",
+        description="Formula SAE full-vehicle simulation.",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module in SUBCOMMAND_MODULES:
         module.register(subparsers)
+    add_strict_option(parser)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the process exit code."""
+    """Run the command line; returns the process exit code (:mod:`fsae_mbs.cli.exit_codes`)."""
     args = build_parser().parse_args(argv)
     try:
         return int(args.handler(args) or 0)
     except FsaeMbsError as error:
         print(f"fsae-mbs {args.command}: error: {error}", file=sys.stderr)
-        return 2
+        return error_code(error)
 
 
 if __name__ == "__main__":

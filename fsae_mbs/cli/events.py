@@ -11,6 +11,7 @@ import argparse
 import json
 from pathlib import Path
 
+from fsae_mbs.cli.exit_codes import exit_code
 from fsae_mbs.events.registry import EVENTS, FSAE_NAMES, NAMES
 
 EVENT_FILE_HELP = """\
@@ -115,7 +116,7 @@ def run_one(args) -> int:
     else:
         print("\n".join(summary_lines({outcome.name: outcome})))
         print(f"\nplots, channels (result.csv) and summary.json in {args.out}/{folder_name}/")
-    return 0
+    return exit_code([outcome.status], args.strict)
 
 
 def run_every(args) -> int:
@@ -141,4 +142,4 @@ def run_every(args) -> int:
         f"\nplots, channels (result.csv) and summary.json of each event in {args.out}/<event>/;"
         f" every summary in {overview}"
     )
-    return 0
+    return exit_code((outcome.status for outcome in outcomes.values()), args.strict)

@@ -82,11 +82,11 @@ def _run_lap(args: argparse.Namespace) -> int:
     import json
     import sys
 
-    from fsae_mbs.cli.lap_command import format_report, run_lap_command
+    from fsae_mbs.cli.exit_codes import exit_code
+    from fsae_mbs.cli.lap_command import format_report, run_lap_command, run_statuses
 
     report = run_lap_command(**common_arguments(args), vary=args.vary, workers=args.workers)
     print(json.dumps(report, indent=2) if args.json else format_report(report))
     if report["status"] != "passed":
-        print(f"fsae-mbs lap: error: {report['reason']}", file=sys.stderr)
-        return 2
-    return 0
+        print(f"fsae-mbs lap: {report['status']}: {report['reason']}", file=sys.stderr)
+    return exit_code(run_statuses(report), args.strict)

@@ -185,6 +185,12 @@ def run_variation(study, workers: int | None = None) -> dict:
     return out
 
 
+def run_statuses(report: dict) -> list[str]:
+    """The status of every run a report holds: the lap's, then each ``--vary`` case's."""
+    cases = report.get("variation", {}).get("runs", [])
+    return [report["status"], *(row["status"] for row in cases)]
+
+
 def _variation_row(value, record) -> dict:
     if record.status != "passed":
         return {"value": value, "status": record.status, "reason": record.reason}
@@ -196,6 +202,7 @@ def _variation_row(value, record) -> dict:
     )
     return {
         "value": value,
+        "status": record.status,
         "lap_time_s": metrics["lap_time_s"],
         "sector_times_s": [time for _, time in sectors],
         "max_lat_acc_g": metrics["max_lat_acc_g"],

@@ -55,6 +55,7 @@ def _run(args: argparse.Namespace) -> int:
     import json
     import sys
 
+    from fsae_mbs.cli.exit_codes import exit_code
     from fsae_mbs.cli.ocp_command import format_report, run_ocp_command
 
     report = run_ocp_command(
@@ -66,6 +67,5 @@ def _run(args: argparse.Namespace) -> int:
     )
     print(json.dumps(report, indent=2) if args.json else format_report(report))
     if report["status"] != "passed":
-        print(f"fsae-mbs ocp: {report['reason']}", file=sys.stderr)
-        return 1
-    return 0
+        print(f"fsae-mbs ocp: {report['status']}: {report['reason']}", file=sys.stderr)
+    return exit_code([report["status"]], args.strict)

@@ -53,6 +53,7 @@ def register(subparsers) -> None:
 
 
 def run_understeer(args: argparse.Namespace) -> int:
+    from fsae_mbs.cli.exit_codes import exit_code
     from fsae_mbs.report import understeer_report
     from fsae_mbs.report.runs import run_setup
     from fsae_mbs.vehicle.folder import load_setup, load_vehicle
@@ -76,7 +77,8 @@ def run_understeer(args: argparse.Namespace) -> int:
     for kind in ("html", "pdf", "csv", "json"):
         print(f"wrote {files[kind]}")
     print(f"wrote {len(files['points'])} point tables (points_*.csv) in {args.out}")
-    return 0
+    statuses = [outcome.status for run in runs for outcome in run.outcomes.values()]
+    return exit_code(statuses, args.strict)
 
 
 def study_setups(folder) -> list:

@@ -27,6 +27,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _run(args: argparse.Namespace) -> int:
     import sys
 
+    from fsae_mbs.cli.exit_codes import exit_code
     from fsae_mbs.mbs.static import run_static
     from fsae_mbs.result import json_text
     from fsae_mbs.vehicle.folder import load_vehicle
@@ -39,7 +40,7 @@ def _run(args: argparse.Namespace) -> int:
         print(format_table(outcome.summary, vehicle.name, vehicle.setup.name))
     else:
         print(f"fsae-mbs static: {outcome.reason}", file=sys.stderr)
-    return 0 if outcome.passed else 1
+    return exit_code([outcome.status], args.strict)
 
 
 def format_table(report: dict, vehicle_name: str = "", setup_name: str = "") -> str:

@@ -8,6 +8,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from fsae_mbs.cli.exit_codes import INTERRUPTED, exit_code
+
 
 def register(subparsers) -> None:
     """Add ``fsae-mbs study run | show | plot | optimise | check``."""
@@ -126,10 +128,18 @@ def _run(args: argparse.Namespace) -> int:
             "interrupted: every finished case is stored; run again with --resume to go on",
             file=sys.stderr,
         )
-        return 130
+        return INTERRUPTED
     for path in write_report(args.out):
         print(f"  wrote {path}")
-    return 0
+    return exit_code(stored_statuses(args.out), args.strict)
+
+
+def stored_statuses(folder) -> list[str]:
+    """The status of every case stored in a study folder (this run's and earlier ones)."""
+    from fsae_mbs.studies.store import StudyReader
+
+    table = StudyReader(folder).table()
+    return table["status"].tolist() if len(table) else []
 
 
 def _optimise(args: argparse.Namespace) -> int:
@@ -157,7 +167,7 @@ def _optimise(args: argparse.Namespace) -> int:
         print(line)
     write_report(args.out)
     print(f"  wrote {write_optimise_report(args.out)}")
-    return 0
+    return exit_code(stored_statuses(args.out), args.strict)
 
 
 def optimise_lines(outcome) -> list[str]:
