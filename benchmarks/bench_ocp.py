@@ -46,7 +46,8 @@ def main() -> int:
     started = time.perf_counter()
     from fsae_mbs.lapsim.lap import simulate_lap
     from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
     from fsae_mbs.track import load_track
     from fsae_mbs.vehicle.folder import load_vehicle
 
@@ -114,7 +115,8 @@ def main() -> int:
 def _centreline_split(vehicle, track, models, quasi_static, baseline):
     """The same OCP with the car held on the centreline (1 cm either side)."""
     from fsae_mbs.ocp.car import car_from_vehicle
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
 
     narrow = MinimumLapTimeProblem(
         car_from_vehicle(vehicle, metamodels=models), track, OcpSettings(step_m=1.0)
@@ -210,7 +212,8 @@ def _tyre_error(vehicle):
 
 def _schemes(vehicle, track, models, quasi_static):
     from fsae_mbs.ocp.car import car_from_vehicle
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
 
     print("  grid and collocation study (cold starts):")
     cases = [
@@ -237,7 +240,8 @@ def _schemes(vehicle, track, models, quasi_static):
 
 def _solvers(vehicle, track, models, quasi_static):
     from fsae_mbs.ocp.car import car_from_vehicle
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
 
     for solver in ("mumps", "spral"):
         settings = OcpSettings(step_m=1.0, linear_solver=solver)

@@ -41,7 +41,8 @@ def main() -> int:
     parser.add_argument("--no-cases", action="store_true", help="only the plain car's solve")
     args = parser.parse_args()
     from fsae_mbs.ocp.double_track import car_from_double_track, heave_case_bounds
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
     from fsae_mbs.track import load_track
     from fsae_mbs.vehicle.double_track import load_heave_spring_case
     from fsae_mbs.vehicle.folder import load_vehicle

@@ -44,7 +44,7 @@ def run_ocp_command(
         the PNG files; the folder also gets the outcome's ``summary.json``.
     """
     from fsae_mbs.ocp.double_track import car_from_double_track  # lazy: casadi
-    from fsae_mbs.ocp.problem import OcpSettings  # lazy: casadi
+    from fsae_mbs.ocp.settings import OcpSettings  # lazy: numpy
 
     groups = parse_free(free)
     require_extra("casadi", "ocp")

@@ -1,7 +1,7 @@
 """Exact NLP derivatives of the collocation problem, assembled from per-point functions.
 
 Frame: none (pure numerics on the scaled decision vector of
-:class:`~fsae_mbs.ocp.problem.MinimumLapTimeProblem`).
+:class:`~fsae_mbs.ocp.transcription.LapTranscription`).
 
 The NLP is separable by grid point: every nonlinear term belongs to one point ``k`` and
 depends only on that point's scaled states and controls ``z_k`` and on the static

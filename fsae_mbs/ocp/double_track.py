@@ -25,6 +25,7 @@ import numpy as np
 from fsae_mbs.ocp.aero import AeroMap, CoefficientMap
 from fsae_mbs.ocp.car import CarModel, DoubleTrackCar
 from fsae_mbs.ocp.metamodel import AxleMetaModel, QuadraticFit
+from fsae_mbs.ocp.settings import StaticParameterBounds
 from fsae_mbs.units import MM
 
 #: Roll per kN of left-right load difference of the roll-balance meta-model at a share of
@@ -257,7 +258,6 @@ def heave_case_aero_map(case, reference_area_m2: float) -> AeroMap:
 
 def heave_case_bounds(case):
     """The case's free-parameter bounds (SAE ride-height offsets become ISO: sign flips)."""
-    from fsae_mbs.ocp.problem import StaticParameterBounds
 
     def iso_height(pair):
         low, high = pair

@@ -1,6 +1,6 @@
 """The optimal racing line as a track file, for the quasi-static lap to drive.
 
-The line of an :class:`~fsae_mbs.ocp.problem.OcpResult` (ground frame of the track, m)
+The line of an :class:`~fsae_mbs.ocp.result.OcpResult` (ground frame of the track, m)
 becomes a centreline CSV (``x_m,y_m,w_tr_right_m,w_tr_left_m``, the layout of
 :mod:`fsae_mbs.io.track_csv`): each point of the line with the distances to the track's
 right and left edges from there (``w_right + n``, ``w_left - n``; ``n`` the line's offset,

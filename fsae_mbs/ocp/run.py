@@ -13,7 +13,7 @@ import functools
 from fsae_mbs.errors import require_extra
 from fsae_mbs.result import Outcome, Status, vehicle_hashes
 
-#: Parameter groups ``--free`` may name (:data:`fsae_mbs.ocp.problem.FREE_GROUPS`).
+#: Parameter groups ``--free`` may name (:data:`fsae_mbs.ocp.settings.FREE_GROUPS`).
 FREE_CHOICES = ("ride_height", "spring_rate")
 #: The figures of one solve in a report (keys of :meth:`OcpResult.summary`).
 SOLVE_KEYS = (

@@ -10,7 +10,8 @@ import pytest
 ca = pytest.importorskip("casadi")
 
 from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels  # noqa: E402
-from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings  # noqa: E402
+from fsae_mbs.ocp.problem import MinimumLapTimeProblem  # noqa: E402
+from fsae_mbs.ocp.settings import OcpSettings  # noqa: E402
 from fsae_mbs.track import Track  # noqa: E402
 from fsae_mbs.vehicle.folder import load_vehicle  # noqa: E402
 
@@ -47,7 +48,7 @@ def test_assembled_equals_casadi_derivatives(vehicle_and_models, scheme):
         w = problem._initial_vector(_Speed(track), None, np.zeros(4))
         w = w * (1.0 + 0.05 * rng.standard_normal(w.size))
         w[-4:] = [0.4, -0.3, 0.6, -0.5]  # static parameters away from zero
-        lam_g = rng.standard_normal(sum(problem._g_sizes))
+        lam_g = rng.standard_normal(sum(problem.transcription.g_sizes))
         results.append(_derivatives(problem, w, 0.7, lam_g))
     for mine, reference in zip(*results, strict=True):
         assert np.max(np.abs(mine - reference)) <= 1e-10 * max(np.max(np.abs(reference)), 1.0)

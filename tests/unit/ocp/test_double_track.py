@@ -92,7 +92,8 @@ def plain(f1):
 
 
 def test_f1_circle_speed_equals_steady_state_limit(plain):
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
     from fsae_mbs.track import Track
 
     radius = 100.0
@@ -114,7 +115,8 @@ def test_f1_circle_speed_equals_steady_state_limit(plain):
 def test_heave_case_a_solves_on_coarse_catalunya(f1):
     pytest.importorskip("casadi")
     from fsae_mbs.ocp.double_track import car_from_double_track, heave_case_bounds
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem
+    from fsae_mbs.ocp.settings import OcpSettings
     from fsae_mbs.track import load_track
 
     case = load_heave_spring_case(F1)

@@ -21,7 +21,8 @@ pytest.importorskip("casadi")
 
 from fsae_mbs.lapsim.lap import simulate_lap  # noqa: E402
 from fsae_mbs.ocp.car import car_from_vehicle  # noqa: E402
-from fsae_mbs.ocp.problem import MinimumLapTimeProblem, OcpSettings  # noqa: E402
+from fsae_mbs.ocp.problem import MinimumLapTimeProblem  # noqa: E402
+from fsae_mbs.ocp.settings import OcpSettings  # noqa: E402
 from fsae_mbs.track import load_track  # noqa: E402
 from fsae_mbs.vehicle.folder import load_vehicle  # noqa: E402
 

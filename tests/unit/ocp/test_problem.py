@@ -22,13 +22,12 @@ pytest.importorskip("casadi")
 from fsae_mbs.errors import InputError  # noqa: E402
 from fsae_mbs.lapsim.lap import simulate_lap  # noqa: E402
 from fsae_mbs.ocp.car import car_from_vehicle, fit_metamodels  # noqa: E402
-from fsae_mbs.ocp.problem import (  # noqa: E402
+from fsae_mbs.ocp.problem import MinimumLapTimeProblem, solve_min_lap_time  # noqa: E402
+from fsae_mbs.ocp.result import OcpSolveError  # noqa: E402
+from fsae_mbs.ocp.settings import (  # noqa: E402
     PARAMETER_KEYS,
-    MinimumLapTimeProblem,
     OcpSettings,
-    OcpSolveError,
     StaticParameterBounds,
-    solve_min_lap_time,
 )
 from fsae_mbs.track import Track, load_track  # noqa: E402
 from fsae_mbs.vehicle.folder import load_vehicle  # noqa: E402
