@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import importlib.util
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
+from support import REPO
 
 from fsae_mbs.io.track_csv import read_track_table
 from fsae_mbs.track import load_track
 
-TRACKS = Path(__file__).resolve().parents[2] / "tracks"
+TRACKS = REPO / "tracks"
 SHIPPED = sorted(TRACKS.glob("*.csv"))
 
 
