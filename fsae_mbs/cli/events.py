@@ -1,8 +1,9 @@
 """``fsae-mbs event NAME_OR_FILE VEHICLE_DIR`` and ``fsae-mbs events VEHICLE_DIR``.
 
-Only argparse and the event registry at module level: the event code (and Exudyn) load
-inside the handlers. The handlers print and save what the events return
-(:meth:`~fsae_mbs.result.Outcome.save` into ``OUT/NAME``).
+Only argparse and the event registry at module level: the choices are the registered
+names (package metadata); the events' titles and run order load when help is shown, the
+event code (and Exudyn) inside the handlers. The handlers print and save what the events
+return (:meth:`~fsae_mbs.result.Outcome.save` into ``OUT/NAME``).
 """
 
 from __future__ import annotations
@@ -12,7 +13,8 @@ import json
 from pathlib import Path
 
 from fsae_mbs.cli.exit_codes import exit_code
-from fsae_mbs.events.registry import EVENTS, FSAE_NAMES, NAMES
+from fsae_mbs.errors import InputError
+from fsae_mbs.events import registry
 
 EVENT_FILE_HELP = """\
 event files:
@@ -24,28 +26,49 @@ event files:
   above (its own figures; keep the mini-event names of the shipped file)."""
 
 
+class LazyDescription(argparse.RawDescriptionHelpFormatter):
+    """Help whose description may be a function, called when the help is shown (so that
+    the event modules load for ``--help`` only)."""
+
+    def add_text(self, text) -> None:
+        super().add_text(text() if callable(text) else text)
+
+
+def event_listing() -> str:
+    """The ``event`` help's description: every registered event by suite, in run order."""
+    width = max((len(name) for name in registry.NAMES), default=0) + 2
+    suites = {}
+    for suite in ("fsae", "manoeuvre"):
+        lines = [f"  {e.name:<{width}}{e.title}" for e in registry.in_run_order(suite)]
+        suites[suite] = "\n".join(lines)
+    return (
+        "Run one FSAE test or manoeuvre (docs/procedures.md), or a user's event file "
+        "(docs/event_files.md),\non the full-vehicle model; writes summary.json, channels "
+        f"and plots under OUT/NAME.\n\ntests:\n{suites['fsae']}\n\n"
+        f"manoeuvres:\n{suites['manoeuvre']}"
+    )
+
+
+def fsae_run_order() -> str:
+    """The ``events`` help's description: the FSAE tests in run order."""
+    names = ", ".join(registry.FSAE_NAMES)
+    return f"Run the {names} tests,\nin this order, and print one table."
+
+
 def register(subparsers) -> None:
     """Add the ``event`` and ``events`` subcommands."""
-    width = max(len(entry.name) for entry in EVENTS) + 2
-    fsae = "\n".join(f"  {e.name:<{width}}{e.title}" for e in EVENTS if e.suite == "fsae")
-    extra = "\n".join(f"  {e.name:<{width}}{e.title}" for e in EVENTS if e.suite != "fsae")
     one = subparsers.add_parser(
         "event", help="run one FSAE test, manoeuvre or event file on the full-vehicle model",
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-        description="Run one FSAE test or manoeuvre (docs/procedures.md), or a user's event "
-        "file (docs/event_files.md),\non the full-vehicle model; writes summary.json, "
-        f"channels and plots under OUT/NAME.\n\ntests:\n{fsae}\n\nmanoeuvres:\n{extra}",
-        epilog=EVENT_FILE_HELP,
+        formatter_class=LazyDescription, description=event_listing, epilog=EVENT_FILE_HELP,
     )  # fmt: skip
     one.add_argument("name", metavar="NAME_OR_FILE", type=event_name,
-                     help=f"{', '.join(NAMES)}, or FILE.toml")  # fmt: skip
+                     help=f"{', '.join(registry.NAMES)}, or FILE.toml")  # fmt: skip
     common_options(one)
     one.add_argument("--json", action="store_true", help="print the summary as JSON")
     one.set_defaults(handler=run_one)
     every = subparsers.add_parser(
         "events", help="run every FSAE test and print one summary table",
-        description=f"Run the {', '.join(FSAE_NAMES)} tests, in this order, and print one "
-        "table.",
+        formatter_class=LazyDescription, description=fsae_run_order,
     )  # fmt: skip
     common_options(every)
     every.set_defaults(handler=run_every)
@@ -71,11 +94,14 @@ def common_options(parser: argparse.ArgumentParser, default_vehicle=None) -> Non
 
 def event_name(text: str) -> str:
     """A registered event's name or a path ending in ``.toml`` (argparse type)."""
-    if text in NAMES or text.lower().endswith(".toml"):
+    if text.lower().endswith(".toml"):
         return text
-    raise argparse.ArgumentTypeError(
-        f"'{text}' is neither an event ({', '.join(NAMES)}) nor a .toml event file"
-    )
+    try:
+        registry.entry(text)
+    except InputError as unknown:  # its message lists the registered events
+        message = f"'{text}' is neither an event nor a .toml event file: {unknown.problem}"
+        raise argparse.ArgumentTypeError(message) from None
+    return text
 
 
 def _vehicle(args):

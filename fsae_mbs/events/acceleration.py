@@ -21,14 +21,15 @@ from fsae_mbs.drivers import (
     Road,
     SpinAbort,
 )
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, plots
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, standing_start
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 
-NAME = "acceleration"
 #: Moving-average window of the acceleration event's peak acceleration, s.
 PEAK_WINDOW_S = 0.1
 #: How long the model may run, s.
@@ -54,6 +55,11 @@ class AccelerationEvent:
     def quick(self) -> AccelerationEvent:
         return self
 
+    @property
+    def end_time_s(self) -> float:
+        """How long the model may run, s."""
+        return END_TIME_S
+
     def event(self, vehicle) -> Event:
         first_gear_end = EndCondition("engine_speed_rpm", ">", self.first_gear_end_rpm)
         start = standing_start(self, vehicle, "first gear", first_gear_end, 10.0)
@@ -73,38 +79,31 @@ class AccelerationEvent:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: AccelerationEvent | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Acceleration event: 75 m from a standing start with automatic up-shifts."""
-    procedure = common.chosen(procedure, AccelerationEvent, quick, vehicle)
-    progress(f"acceleration: {procedure.length_m:g} m from rest")
-    output = common.drive(vehicle, procedure.event(vehicle), END_TIME_S, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
+def figures(run: EventRun) -> dict:
+    """The photocell time, peak accelerations, shift times, final speed and peak pitch."""
+    output, procedure = run.output, run.procedure
     trace = output.trace
     elapsed = analysis.photocell_time_s(
         trace["time_s"], trace["distance_m"], procedure.photocell_m, procedure.length_m
     )
-    summary["time_s"] = elapsed
-    summary["photocells_m"] = [procedure.photocell_m, procedure.length_m]
+    values = {"time_s": elapsed, "photocells_m": [procedure.photocell_m, procedure.length_m]}
     # the headline peak is of the 0.1 s moving average: the raw one is clutch judder
     smooth = analysis.moving_average(trace["time_s"], trace["ax_m_per_s2"], PEAK_WINDOW_S)
-    summary["peak_long_acc_g"] = float(np.max(smooth) / G)
-    summary["peak_long_acc_raw_g"] = float(np.max(trace["ax_m_per_s2"]) / G)
-    summary["peak_window_s"] = PEAK_WINDOW_S
-    summary["shift_times_s"] = [common.ms(t) for t in output.driver.shift_times_s]
-    summary["final_speed_kph"] = float(trace["speed_m_per_s"][-1] / KPH)
-    pitch = common.channel_at(output.channels, ch.PITCH_DEG, trace["time_s"])
-    summary["max_pitch_deg"] = None if pitch is None else float(np.max(np.abs(pitch)))
-    if elapsed is None:
-        verdict.fail(f"did not reach {procedure.length_m:g} m")
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+    values["peak_long_acc_g"] = float(np.max(smooth) / G)
+    values["peak_long_acc_raw_g"] = float(np.max(trace["ax_m_per_s2"]) / G)
+    values["peak_window_s"] = PEAK_WINDOW_S
+    values["shift_times_s"] = [analysis.ms(t) for t in output.driver.shift_times_s]
+    values["final_speed_kph"] = float(trace["speed_m_per_s"][-1] / KPH)
+    pitch = ch.channel_at(output.channels, ch.PITCH_DEG, trace["time_s"])
+    values["max_pitch_deg"] = None if pitch is None else float(np.max(np.abs(pitch)))
+    return values
+
+
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Failed when the car did not reach the finish line."""
+    if summary["time_s"] is None:
+        verdict.fail(f"did not reach {run.procedure.length_m:g} m")
+    return verdict
 
 
 def key_figures(summary: dict) -> str:
@@ -121,7 +120,7 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     trace = outcome.channels.get("driver_trace")
     if trace is None:
         return []
-    pitch = common.channel_at(outcome.channels.get("result"), ch.PITCH_DEG, trace["time_s"])
+    pitch = ch.channel_at(outcome.channels.get("result"), ch.PITCH_DEG, trace["time_s"])
     file = Path(folder) / "acceleration.png"
     return [
         acceleration_plot(trace["time_s"], trace["distance_m"], trace["ax_m_per_s2"] / G, pitch,
@@ -145,3 +144,17 @@ def acceleration_plot(time_s, distance_m, long_acc_g, pitch_deg, shift_times_s,
     axes[0].set_title("Acceleration event (dotted: up-shifts)")
     axes[-1].set_xlabel("time [s]")
     return plots.save_figure(figure, file)
+
+
+EVENT = EventDefinition(
+    name="acceleration",
+    title="75 m from a standing start",
+    procedure=AccelerationEvent,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"acceleration: {p.length_m:g} m from rest",
+    suite="fsae",
+    order=30,
+)

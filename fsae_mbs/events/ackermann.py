@@ -25,13 +25,14 @@ from fsae_mbs.drivers import (
     Segment,
 )
 from fsae_mbs.drivers import Path as DrivingLine
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, plots
+from fsae_mbs.events import channels as ch
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
+from fsae_mbs.events.runner import EventRun
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
-
-NAME = "ackermann"
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,11 @@ class AckermannTest:
     def quick(self) -> AckermannTest:
         return dataclasses.replace(self, steady_window_s=2.0, steady_tolerance_deg=0.05,
                                    min_time_s=10.0)  # fmt: skip
+
+    @property
+    def end_time_s(self) -> float:
+        """How long the model may run, s."""
+        return self.max_time_s + 1.0
 
     def path(self) -> DrivingLine:
         lead_in = 1.0
@@ -81,40 +87,32 @@ class AckermannTest:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: AckermannTest | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Steering ratio: tau_s = (l / R) / steering-wheel angle on a large circle, slowly."""
-    procedure = common.chosen(procedure, AckermannTest, quick, vehicle)
-    progress(f"ackermann: R = {procedure.radius_m:g} m at {procedure.speed_kph:g} km/h")
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.max_time_s + 1.0, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
+def figures(run: EventRun) -> dict:
+    """Steady means over the run's last window: tau_s = (l / R) / steering-wheel angle, the
+    radius from v / r, the road-wheel angle and tau_s from the model's steer channels."""
+    output, procedure = run.output, run.procedure
     trace = output.trace
     end = trace["time_s"][-1]
     window = procedure.steady_window_s
     wheel = analysis.steady_mean(trace["time_s"], trace["steering_wheel_rad"], end, window)
     yaw_rate = analysis.steady_mean(trace["time_s"], trace["yaw_rate_rad_per_s"], end, window)
     speed = analysis.steady_mean(trace["time_s"], trace["speed_m_per_s"], end, window)
-    kinematic = vehicle.wheelbase_m / procedure.radius_m  # delta_p = l / R
-    summary["steering_wheel_deg"] = math.degrees(wheel)
-    summary["kinematic_steer_deg"] = math.degrees(kinematic)
-    summary["tau_s"] = kinematic / wheel if abs(wheel) > 1e-9 else None
-    # the car's own curvature r / v as a check of the tracking
-    summary["radius_from_yaw_rate_m"] = speed / yaw_rate if abs(yaw_rate) > 1e-9 else None
-    steer = common.front_steer_deg(output.channels, trace["time_s"])
+    kinematic = run.vehicle.wheelbase_m / procedure.radius_m  # delta_p = l / R
+    values = {
+        "steering_wheel_deg": math.degrees(wheel),
+        "kinematic_steer_deg": math.degrees(kinematic),
+        "tau_s": kinematic / wheel if abs(wheel) > 1e-9 else None,
+        # the car's own curvature r / v as a check of the tracking
+        "radius_from_yaw_rate_m": speed / yaw_rate if abs(yaw_rate) > 1e-9 else None,
+    }
+    steer = ch.front_steer_deg(output.channels, trace["time_s"])
     if steer is not None:
         road_wheel = analysis.steady_mean(trace["time_s"], steer, end, window)
-        summary["road_wheel_deg"] = road_wheel
-        summary["tau_s_measured"] = math.radians(road_wheel) / wheel
-    summary["max_path_offset_m"] = float(np.max(np.abs(trace["path_offset_m"])))
-    summary["speed_kph"] = speed / KPH
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+        values["road_wheel_deg"] = road_wheel
+        values["tau_s_measured"] = math.radians(road_wheel) / wheel
+    values["max_path_offset_m"] = float(np.max(np.abs(trace["path_offset_m"])))
+    values["speed_kph"] = speed / KPH
+    return values
 
 
 def key_figures(summary: dict) -> str:
@@ -134,3 +132,16 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     }
     file = Path(folder) / "ackermann.png"
     return [plots.time_plot(trace["time_s"], series, file, "Ackermann steering-ratio test")]
+
+
+EVENT = EventDefinition(
+    name="ackermann",
+    title="steering ratio tau_s on R = 50 m",
+    procedure=AckermannTest,
+    analysis=figures,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"ackermann: R = {p.radius_m:g} m at {p.speed_kph:g} km/h",
+    suite="fsae",
+    order=40,
+)

@@ -16,6 +16,11 @@ import numpy as np
 from fsae_mbs.units import KPH, G
 
 
+def ms(time_s: float | None) -> float | None:
+    """A time rounded to 0.1 ms (drops the float noise of summed steps)."""
+    return None if time_s is None else round(float(time_s), 4)
+
+
 def crossing_times(time_s: np.ndarray, signal: np.ndarray, level: float, rising: bool = True):
     """Times at which ``signal`` crosses ``level`` (linear interpolation), s."""
     t, y = np.asarray(time_s, float), np.asarray(signal, float) - level

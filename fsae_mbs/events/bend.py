@@ -16,7 +16,7 @@ import numpy as np
 
 from fsae_mbs.drivers import Constant, EndCondition, Machine, MiniEvent, Segment
 from fsae_mbs.drivers import Path as DrivingLine
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, plots
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.procedure import select_gear
 from fsae_mbs.units import KPH, G
@@ -98,7 +98,7 @@ def change_figures(trace, prefix: str, start_s: float, after_s: float) -> dict:
 
 def normal_loads(model, time_s: np.ndarray):
     """The tyres' normal forces (model channels) on ``time_s``, N; None without them."""
-    return common.channels_at(model, ch.NORMAL_FORCE, time_s)
+    return ch.channels_at(model, ch.NORMAL_FORCE, time_s)
 
 
 def motion_plot(outcome, folder: Path, file_name: str, title: str, marks=(),

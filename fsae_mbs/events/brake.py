@@ -12,7 +12,6 @@ import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -29,15 +28,16 @@ from fsae_mbs.drivers import (
     Step,
 )
 from fsae_mbs.drivers import Path as DrivingLine
-from fsae_mbs.events import analysis, common, plots, wheel_lock
+from fsae_mbs.events import analysis, plots, wheel_lock
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, standing_start
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.mbs.settings import SimulationSettings
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
 
-NAME = "brake"
 #: Recording interval of the brake test's model channels (wheel lock times), s: the
 #: full model's step (recording finer makes the backend integrate finer: at 1 ms the lock
 #: delay after the brake goes on is the same 0.385 s, at five times the cost).
@@ -101,27 +101,10 @@ class BrakeTest:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: BrakeTest | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Brake test: launch, first-gear run to the brake speed, full stop; lock times."""
-    procedure = common.chosen(procedure, BrakeTest, quick, vehicle)
-    progress(
-        f"brake: {procedure.brake_speed_kph:g} km/h to a stop at road friction "
-        f"{procedure.road_friction:g}"
-    )
-    # the model records every LOCK_RESOLUTION_S, the lock times' resolution
-    event = procedure.event(vehicle)
-    output = common.drive(
-        vehicle, event, procedure.end_time_s, backend, output_interval_s=LOCK_RESOLUTION_S
-    )
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
+def figures(run: EventRun) -> dict:
+    """The initial speed of the braking, the stopping distance, each wheel's lock time and
+    delay after the brake onset, the distance used."""
+    output, procedure, vehicle = run.output, run.procedure, run.vehicle
     trace = output.trace
     braking = next((r for r in output.driver.log if r.name == "braking"), None)
     brake_start = braking.start_time_s if braking else math.inf
@@ -132,31 +115,41 @@ def run(
         trace["speed_m_per_s"],
         procedure.stop_speed_kph * KPH,
     )
-    summary["initial_speed_kph"] = float(braking.start_speed_m_per_s / KPH) if braking else None
-    summary.update(stop)
-    summary["brake_balance_front"] = vehicle.setup.brake_balance_front
+    values = {
+        "initial_speed_kph": float(braking.start_speed_m_per_s / KPH) if braking else None,
+        **stop,
+        "brake_balance_front": vehicle.setup.brake_balance_front,
+    }
     speeds = wheel_and_car_speeds(output.channels, trace)
     if speeds is None:
-        summary.update(all_locked=False, lock_time_s=dict.fromkeys(ch.CODES))
-        verdict.error("the model gave no wheel-spin channels")
-        return common.finish(NAME, vehicle, summary, verdict, [output])
+        return {**values, "all_locked": False, "lock_time_s": dict.fromkeys(ch.CODES)}
     locks = wheel_locks(*speeds, brake_start, loaded_radius_m(vehicle))
-    summary["lock_time_s"] = locks
-    summary["lock_delay_s"] = {
-        code: (None if t is None else common.ms(t - (stop["brake_start_time_s"] or brake_start)))
+    values["lock_time_s"] = locks
+    values["lock_delay_s"] = {
+        code: (None if t is None else analysis.ms(t - (stop["brake_start_time_s"] or brake_start)))
         for code, t in locks.items()
     }
-    summary["all_locked"] = all(t is not None for t in locks.values())
-    if summary["stopping_distance_m"] is not None:
-        summary["total_distance_m"] = float(trace["distance_m"][-1])
-        if summary["total_distance_m"] > procedure.length_m:
-            used = summary["total_distance_m"]
-            verdict.fail(f"needed {used:.1f} m of a {procedure.length_m:g} m straight")
+    values["all_locked"] = all(t is not None for t in locks.values())
+    if values["stopping_distance_m"] is not None:
+        values["total_distance_m"] = float(trace["distance_m"][-1])
+    return values
+
+
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Error without wheel-spin channels; failed when the car needed more than the
+    straight or a wheel did not lock."""
+    output = run.output
+    if wheel_and_car_speeds(output.channels, output.trace) is None:
+        verdict.error("the model gave no wheel-spin channels")
+        return verdict
+    length = run.procedure.length_m
+    used = summary.get("total_distance_m")
+    if used is not None and used > length:
+        verdict.fail(f"needed {used:.1f} m of a {length:g} m straight")
     if not summary["all_locked"]:
-        free = [code for code, t in locks.items() if t is None]
+        free = [code for code, t in summary["lock_time_s"].items() if t is None]
         verdict.fail(f"not every wheel locked ({', '.join(free)} did not)")
-    plots_of = partial(write_plots, radius_m=loaded_radius_m(vehicle))
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=plots_of)
+    return verdict
 
 
 def wheel_and_car_speeds(model, trace):
@@ -164,7 +157,7 @@ def wheel_and_car_speeds(model, trace):
     s, m/s, rad/s per corner; None when the model gives no wheel-spin channels."""
     model_time = None if model is None or ch.TIME not in model else model[ch.TIME]
     time_s = model_time if model_time is not None else trace["time_s"]
-    spins = common.channels_at(model, ch.WHEEL_SPIN, time_s)
+    spins = ch.channels_at(model, ch.WHEEL_SPIN, time_s)
     if spins is None:
         return None
     car_speed = np.interp(time_s, trace["time_s"], trace["speed_m_per_s"])
@@ -179,7 +172,7 @@ def wheel_locks(time_s, car_speed_m_per_s, spins, brake_start_s: float, radius_m
     :data:`~fsae_mbs.events.wheel_lock.MIN_MOVING_SPEED_M_PER_S`."""
     slips = wheel_lock.slip_ratios(car_speed_m_per_s, spins, radius_m)
     locks = wheel_lock.lock_times(time_s, car_speed_m_per_s, slips, start_time_s=brake_start_s)
-    return {code: common.ms(t) for code, t in locks.items()}
+    return {code: analysis.ms(t) for code, t in locks.items()}
 
 
 def loaded_radius_m(vehicle) -> float:
@@ -234,3 +227,22 @@ def brake_plot(time_s, speed_m_per_s, wheel_speeds_m_per_s: Mapping[str, np.ndar
         axis.legend()
         axis.grid(True, alpha=0.3)
     return plots.save_figure(figure, file)
+
+
+EVENT = EventDefinition(
+    name="brake",
+    title="brake test: wheel lock times, stopping distance",
+    procedure=BrakeTest,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    plot_arguments=lambda run: {"radius_m": loaded_radius_m(run.vehicle)},
+    progress_line=lambda p: (
+        f"brake: {p.brake_speed_kph:g} km/h to a stop at road friction {p.road_friction:g}"
+    ),
+    suite="fsae",
+    order=20,
+    # the model records every LOCK_RESOLUTION_S, the lock times' resolution
+    output_interval_s=LOCK_RESOLUTION_S,
+)

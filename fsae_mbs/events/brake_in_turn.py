@@ -26,9 +26,11 @@ from fsae_mbs.drivers import (
     Step,
     time_over,
 )
-from fsae_mbs.events import analysis, bend, common
+from fsae_mbs.events import analysis, bend
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 
@@ -96,30 +98,18 @@ class BrakeInTurn:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: BrakeInTurn | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Braking in a steady bend: yaw, side-slip and path changes, rear wheel loads."""
-    procedure = common.chosen(procedure, BrakeInTurn, quick, vehicle)
-    progress(f"brake in turn: pedal {procedure.brake_pedal:g} on R = {procedure.radius_m:g} m")
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
-    summary.update(figures(output, procedure))
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Failed when the braking never started; error without normal-force channels."""
     if summary["brake_time_s"] is None and verdict.passed:
         verdict.fail("the braking never started")
     if summary["min_fz_rl_n"] is None and verdict.passed:
         verdict.error("the model gave no normal-force channels")
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+    return verdict
 
 
-def figures(output, procedure: BrakeInTurn) -> dict:
+def figures(run: EventRun) -> dict:
     """The steady bend, the response 1 s after the onset, deceleration, rear loads."""
+    output, procedure = run.output, run.procedure
     trace = output.trace
     time_s = trace["time_s"]
     values: dict = {"radius_m": procedure.radius_m, "brake_pedal": procedure.brake_pedal}
@@ -167,3 +157,16 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     mark = outcome.summary.get("brake_time_s")
     return bend.motion_plot(outcome, folder, "brake_in_turn.png",
                             "Braking in a turn (steering held)", [mark], loads=True)  # fmt: skip
+
+
+EVENT = EventDefinition(
+    name=NAME,
+    title="braking in a bend: yaw change, rear wheel loads",
+    procedure=BrakeInTurn,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"brake in turn: pedal {p.brake_pedal:g} on R = {p.radius_m:g} m",
+    order=150,
+)

@@ -39,13 +39,14 @@ from fsae_mbs.drivers import (
 )
 from fsae_mbs.drivers import Path as DrivingLine
 from fsae_mbs.events import channels as ch
-from fsae_mbs.events import common, plots
+from fsae_mbs.events import plots
+from fsae_mbs.events.definition import EventDefinition, Input
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G
 
-NAME = "constant-radius"
 #: Model channels averaged per bin where the model gives them (per corner where templated).
 CORNER_CHANNELS = ("steer_{}_deg", "slip_angle_{}_deg", "fz_{}_n", "camber_{}_deg")
 OTHER_CHANNELS = {"roll_deg": ch.ROLL_DEG, "rack_mm": "rack_travel_mm"}
@@ -131,46 +132,36 @@ class ConstantRadiusTest:
         )
 
 
-def run(
-    vehicle,
-    procedure: ConstantRadiusTest | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-    tau_s: float | None = None,
-) -> Outcome:
-    """Constant-radius test: quasi-steady bins and the understeer gradient.
+def figures(run: EventRun) -> dict:
+    """The quasi-steady bins and the understeer gradient through them.
 
-    ``tau_s``: the overall steering ratio road-wheel / steering-wheel angle (None: the
-    geometric estimate of the steering).
+    The run option ``tau_s`` is the overall steering ratio road-wheel / steering-wheel
+    angle (None: the geometric estimate of the steering).
     """
     from fsae_mbs.drivers import steering_ratio_estimate
     from fsae_mbs.events import steady_state_analysis as understeer
 
-    procedure = common.chosen(procedure, ConstantRadiusTest, quick, vehicle)
-    progress(
-        f"constant-radius: R = {procedure.radius_m:g} m, +{procedure.ramp_rate_m_per_s2:g} "
-        f"m/s^2 from {procedure.start_speed_kph:g} km/h"
-    )
-    event = procedure.event(vehicle)
-    output = common.drive(vehicle, event, procedure.end_time_s, backend, procedure.tuning())
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
-    tau_s = tau_s or steering_ratio_estimate(vehicle)
-    points = steady_bins(output, procedure)
-    summary.update(radius_m=procedure.radius_m, tau_s=tau_s, points=points)
+    procedure, vehicle = run.procedure, run.vehicle
+    tau_s = run.options["tau_s"] or steering_ratio_estimate(vehicle)
+    points = steady_bins(run.output, procedure)
+    values = {"radius_m": procedure.radius_m, "tau_s": tau_s, "points": points}
     # the highest quasi-steady a_y (the raw trace's peak holds the transient at the limit)
-    summary["max_lat_acc_g"] = max((p["lat_acc_g"] for p in points), default=None)
-    gradients = understeer.point_gradients(points, vehicle.wheelbase_m, tau_s)
-    summary.update(gradients)
-    if gradients["k_us_rad_per_g"] is None:
-        verdict.fail(f"only {len(points)} steady bin(s): no gradient")
-    if output.driver.outcome is not None and not output.driver.outcome.completed:
+    values["max_lat_acc_g"] = max((p["lat_acc_g"] for p in points), default=None)
+    values.update(understeer.point_gradients(points, vehicle.wheelbase_m, tau_s))
+    return values
+
+
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Passed with a gradient, also when the car left the circle at its limit."""
+    gradient = summary["k_us_rad_per_g"]
+    if gradient is None:
+        verdict.fail(f"only {len(summary['points'])} steady bin(s): no gradient")
+    outcome = run.output.driver.outcome
+    if outcome is not None and not outcome.completed:
         # the car left the circle at its limit: the test's normal end
-        status = Status.PASSED if gradients["k_us_rad_per_g"] is not None else verdict.status
-        verdict = common.Verdict(status, f"ended at the limit ({verdict.reason})")
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+        status = Status.PASSED if gradient is not None else verdict.status
+        return Verdict(status, f"ended at the limit ({verdict.reason})")
+    return verdict
 
 
 def steady_bins(output, procedure: ConstantRadiusTest) -> list[dict]:
@@ -212,7 +203,7 @@ def _model_channels(channels, time_s) -> dict[str, np.ndarray]:
         names.update({template.format(code): template.format(code) for code in ch.CODES})
     found = {}
     for key, name in names.items():
-        values = common.channel_at(channels, name, time_s)
+        values = ch.channel_at(channels, name, time_s)
         if values is not None:
             found[key] = values
     return found
@@ -243,3 +234,22 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     for axis in (steer, slip, speed):
         axis.grid(True, alpha=0.3)
     return [plots.save_figure(figure, Path(folder) / "constant_radius.png")]
+
+
+EVENT = EventDefinition(
+    name="constant-radius",
+    title="understeer gradient K_us on R = 15 m, speed rising (ISO 4138)",
+    procedure=ConstantRadiusTest,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: (
+        f"constant-radius: R = {p.radius_m:g} m, +{p.ramp_rate_m_per_s2:g} "
+        f"m/s^2 from {p.start_speed_kph:g} km/h"
+    ),
+    order=110,
+    inputs=(Input("tau_s", "ackermann", "tau_s"),),
+    options=("tau_s",),
+    tuning=ConstantRadiusTest.tuning,
+)

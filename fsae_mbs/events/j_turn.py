@@ -16,9 +16,11 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.drivers import Constant, Event, Machine, MiniEvent, Road, SpinAbort, Step, time_over
-from fsae_mbs.events import analysis, bend, common
+from fsae_mbs.events import analysis, bend
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 
@@ -71,29 +73,17 @@ class JTurn:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: JTurn | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """J-turn at constant speed: response times, overshoots and the TB factor."""
-    procedure = common.chosen(procedure, JTurn, quick, vehicle)
-    progress(f"j-turn: {procedure.steering_wheel_deg:g} deg at {procedure.speed_kph:g} km/h")
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
-    summary.update(figures(output, procedure))
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Failed when the yaw rate did not settle by the end of the hold."""
     spread = summary["yaw_rate_steady_spread_deg_per_s"]
-    if verdict.passed and (spread is None or spread > procedure.max_steady_spread_deg_per_s):
+    if verdict.passed and (spread is None or spread > run.procedure.max_steady_spread_deg_per_s):
         verdict.fail(f"the yaw rate did not settle (spread {number(spread, '{:.2f}')} deg/s)")
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+    return verdict
 
 
-def figures(output, procedure: JTurn) -> dict:
+def figures(run: EventRun) -> dict:
     """Per response: steady value, peak, response times, overshoot; the TB factor."""
+    output, procedure = run.output, run.procedure
     trace = output.trace
     turn = bend.record(output, "turn")
     values: dict = {"speed_kph": procedure.speed_kph,
@@ -147,3 +137,16 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     mark = outcome.summary.get("reference_time_s")
     return bend.motion_plot(outcome, folder, "j_turn.png",
                             "J-turn (ISO 7401 step steer)", [mark])  # fmt: skip
+
+
+EVENT = EventDefinition(
+    name=NAME,
+    title="step steer: response times, overshoots, TB factor",
+    procedure=JTurn,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"j-turn: {p.steering_wheel_deg:g} deg at {p.speed_kph:g} km/h",
+    order=130,
+)

@@ -27,10 +27,12 @@ from fsae_mbs.drivers import (
     Road,
     SpinAbort,
 )
-from fsae_mbs.events import analysis, bend, common
+from fsae_mbs.events import analysis, bend
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome
 
 NAME = "kerb-strike"
@@ -116,37 +118,19 @@ class KerbStrike:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: KerbStrike | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Kerb strike in a steady bend: vertical loads, wheel lift, yaw disturbance."""
-    procedure = common.chosen(procedure, KerbStrike, quick, vehicle)
-    progress(f"kerb strike: {procedure.kerb_height_m * 1e3:g} mm on R = {procedure.radius_m:g} m")
-    output = common.drive(
-        vehicle,
-        procedure.event(vehicle),
-        procedure.end_time_s,
-        backend,
-        output_interval_s=OUTPUT_INTERVAL_S,
-    )
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
-    summary.update(figures(output, procedure))
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Failed when the car never reached the kerb; error without normal-force channels."""
     if summary["kerb_time_s"] is None and verdict.passed:
         verdict.fail("the car never reached the kerb")
     elif summary["max_fz_fl_n"] is None and verdict.passed:
         verdict.error("the model gave no normal-force channels")
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+    return verdict
 
 
-def figures(output, procedure: KerbStrike) -> dict:
+def figures(run: EventRun) -> dict:
     """Over the held-steering part: per tyre the peak, minimum, RMS and RMS variation of
     the normal force and the time lifted; the yaw disturbance against the value before."""
+    output, procedure = run.output, run.procedure
     trace = output.trace
     time_s = trace["time_s"]
     strike = bend.record(output, "kerb")
@@ -208,3 +192,17 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     return bend.motion_plot(outcome, folder, "kerb_strike.png",
                             "Kerb strike while steering (inner wheels)", [mark],
                             loads=True)  # fmt: skip
+
+
+EVENT = EventDefinition(
+    name=NAME,
+    title="50 mm kerb in a bend: wheel loads, lift, yaw",
+    procedure=KerbStrike,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"kerb strike: {p.kerb_height_m * 1e3:g} mm on R = {p.radius_m:g} m",
+    order=160,
+    output_interval_s=OUTPUT_INTERVAL_S,
+)

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -28,9 +27,11 @@ from fsae_mbs.drivers import (
     SpinAbort,
 )
 from fsae_mbs.drivers import Path as DrivingLine
-from fsae_mbs.events import analysis, bend, common, plots
+from fsae_mbs.events import analysis, bend, plots
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 
@@ -112,30 +113,17 @@ def car_width_m(vehicle) -> float:
     return max(vehicle.front.track_m, vehicle.rear.track_m) + vehicle.tyre.width
 
 
-def run(
-    vehicle,
-    procedure: LaneChange | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Double lane change: peaks of yaw rate, side-slip and offset, steering effort, cones."""
-    procedure = common.chosen(procedure, LaneChange, quick, vehicle)
-    progress(f"lane change: {procedure.speed_kph:g} km/h")
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
-    summary.update(figures(output.trace, procedure, car_width_m(vehicle)))
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Failed when the car's width left a lane."""
     if verdict.passed and summary["cones_hit"]:
         worst = summary["min_cone_margin_m"]
         verdict.fail(f"outside a lane: {-worst:.2f} m over the cones")
-    plots_of = partial(write_plots, procedure=procedure)
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=plots_of)
+    return verdict
 
 
-def figures(trace, procedure: LaneChange, width_m: float) -> dict:
+def figures(run: EventRun) -> dict:
     """Peaks, steering effort and the cone margins of each lane (m; negative: a cone hit)."""
+    trace, procedure, width_m = run.output.trace, run.procedure, car_width_m(run.vehicle)
     time_s = trace["time_s"]
     steering_deg = np.degrees(trace["steering_wheel_rad"])
     steering_rate = analysis.rate_of(time_s, steering_deg)
@@ -206,3 +194,17 @@ def write_plots(outcome: Outcome, folder: Path, procedure: LaneChange) -> list[P
     files = [plots.save_figure(figure, Path(folder) / "lane_change.png")]
     return files + bend.motion_plot(outcome, folder, "lane_change_time.png",
                                     "Double lane change")  # fmt: skip
+
+
+EVENT = EventDefinition(
+    name=NAME,
+    title="double lane change: peak yaw rate, side-slip, offset",
+    procedure=LaneChange,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    plot_arguments=lambda run: {"procedure": run.procedure},
+    progress_line=lambda p: f"lane change: {p.speed_kph:g} km/h",
+    order=120,
+)

@@ -1,7 +1,8 @@
 """The events' one-table overview (terminal, ``events_summary.*``) from their Outcomes.
 
-Each event's key figures come from its module's ``key_figures(summary)`` (found through
-:mod:`fsae_mbs.events.registry`); :func:`number` and :func:`per_item` format them.
+Each event's key figures come from the ``key_figures(summary)`` its definition declares
+(found through :mod:`fsae_mbs.events.registry`); :func:`number` and :func:`per_item` format
+them.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ def key_figures(name: str, summary: dict) -> str:
         return generic(summary)
     if name not in registry.NAMES:
         return ""
-    return registry.entry(name).load().key_figures(summary)
+    return registry.definition(name).key_figures(summary)
 
 
 def summary_lines(outcomes: dict[str, Outcome]) -> list[str]:

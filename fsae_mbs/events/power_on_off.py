@@ -16,9 +16,11 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.drivers import HOLD, Constant, Event, MiniEvent, Road, SpinAbort, Step, time_over
-from fsae_mbs.events import analysis, bend, common
+from fsae_mbs.events import analysis, bend
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH
 
@@ -88,28 +90,16 @@ class PowerOnOff:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: PowerOnOff | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Power on / off in a steady bend: yaw and path changes, RMS side-slip rate."""
-    procedure = common.chosen(procedure, PowerOnOff, quick, vehicle)
-    progress(f"power on/off: R = {procedure.radius_m:g} m at {procedure.lat_acc_g:g} g")
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
-    summary.update(figures(output, procedure))
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Failed when the car did not settle in the bend."""
     if summary["steady_lat_acc_g"] is None and verdict.passed:
         verdict.fail("the car did not settle in the bend")
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+    return verdict
 
 
-def figures(output, procedure: PowerOnOff) -> dict:
+def figures(run: EventRun) -> dict:
     """The steady bend, each throttle change's response and the RMS side-slip rate."""
+    output, procedure = run.output, run.procedure
     trace = output.trace
     time_s = trace["time_s"]
     settled = bend.record(output, "bend")
@@ -155,3 +145,16 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     marks = [summary.get(f"{prefix}_time_s") for _, prefix, _ in PHASES]
     return bend.motion_plot(outcome, folder, "power_on_off.png",
                             "Power on / off in a bend (steering held)", marks)  # fmt: skip
+
+
+EVENT = EventDefinition(
+    name=NAME,
+    title="throttle on/off in a bend: yaw and path change",
+    procedure=PowerOnOff,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"power on/off: R = {p.radius_m:g} m at {p.lat_acc_g:g} g",
+    order=140,
+)

@@ -1,15 +1,18 @@
-"""The one list of the FSAE events, in the order ``fsae-mbs events`` runs them.
+"""The events, found through entry points: the package's twelve and any plug-in's.
 
-Each entry names an event module of this package, which holds the event's procedure
-(a frozen dataclass), ``run(vehicle, procedure=None, *, quick, backend, progress, ...)
--> Outcome``, ``key_figures(summary) -> str`` for the events table and its plot writer.
-An entry's ``inputs`` say which figures of an earlier event it takes (the Ackermann test
-gives tau_s to the step-steer series). An entry's ``suite`` says whether it is an FSAE test
-(``fsae-mbs events`` runs those) or one of the extra manoeuvres (run one by one, and by
-studies as objectives). Adding an event is one new module and one entry.
+Every event is an entry point of group ``fsae_mbs.events`` (:data:`fsae_mbs.plugins.EVENTS`)
+whose value is a module declaring ``EVENT``, an
+:class:`~fsae_mbs.events.definition.EventDefinition`; fsae_mbs registers its own in its
+``pyproject.toml``, a team's package the same way (docs/event_files.md, Your own event
+package). An event's ``suite`` says whether it is an FSAE test (``fsae-mbs events`` runs
+those, by their ``order``) or a manoeuvre (run one by one, and by studies as objectives);
+its ``inputs`` say which figures of an earlier event it takes (the Ackermann test gives
+tau_s to the step-steer series).
 
-Cheap to import (the CLI's choices and help come from here): an event's module loads when
-the event runs.
+Cheap to import (the CLI's choices come from here): the names come from package metadata;
+an event's module loads when its definition is first asked for (its title, suite, order,
+a run). :data:`NAMES` is every name, sorted; :data:`FSAE_NAMES` and
+:data:`MANOEUVRE_NAMES`, in run order, load the definitions.
 """
 
 from __future__ import annotations
@@ -18,67 +21,71 @@ import importlib
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
 from types import ModuleType
 
 from fsae_mbs.errors import InputError
-
-
-@dataclass(frozen=True)
-class Input:
-    """A run option of an event taken from an earlier event's summary."""
-
-    option: str  #: keyword of the event's ``run``
-    event: str  #: the earlier event
-    key: str  #: the key of its summary
+from fsae_mbs.plugins import EVENTS as REGISTERED
 
 
 @dataclass(frozen=True)
 class EventEntry:
-    """One event: its CLI name, its module, a one-line description, its inputs and suite."""
+    """One registered event: its name and the module that declares it."""
 
     name: str
     module: str
-    title: str
-    inputs: tuple[Input, ...] = ()
-    suite: str = "fsae"  #: "fsae" (run by ``run_all``) or "manoeuvre"
 
     def load(self) -> ModuleType:
         """The event's module (imported on first use)."""
         return importlib.import_module(self.module)
 
+    @property
+    def definition(self):
+        """The module's ``EVENT`` (:class:`~fsae_mbs.events.definition.EventDefinition`)."""
+        return _definition(self)
 
-EVENTS = (
-    EventEntry("tilt", "fsae_mbs.events.tilt", "tilt table: normal forces against platform angle"),
-    EventEntry("brake", "fsae_mbs.events.brake", "brake test: wheel lock times, stopping distance"),
-    EventEntry("acceleration", "fsae_mbs.events.acceleration", "75 m from a standing start"),
-    EventEntry("ackermann", "fsae_mbs.events.ackermann", "steering ratio tau_s on R = 50 m"),
-    EventEntry("skidpad", "fsae_mbs.events.skidpad", "limit speed and circle time"),
-    EventEntry(
-        "step-steer", "fsae_mbs.events.step_steer", "understeer gradient K_us at 50 km/h",
-        inputs=(Input("tau_s", "ackermann", "tau_s"),),
-    ),
-    EventEntry(
-        "constant-radius", "fsae_mbs.events.constant_radius",
-        "understeer gradient K_us on R = 15 m, speed rising (ISO 4138)",
-        inputs=(Input("tau_s", "ackermann", "tau_s"),), suite="manoeuvre",
-    ),
-    EventEntry("lane-change", "fsae_mbs.events.lane_change",
-               "double lane change: peak yaw rate, side-slip, offset", suite="manoeuvre"),
-    EventEntry("j-turn", "fsae_mbs.events.j_turn",
-               "step steer: response times, overshoots, TB factor", suite="manoeuvre"),
-    EventEntry("power-on-off", "fsae_mbs.events.power_on_off",
-               "throttle on/off in a bend: yaw and path change", suite="manoeuvre"),
-    EventEntry("brake-in-turn", "fsae_mbs.events.brake_in_turn",
-               "braking in a bend: yaw change, rear wheel loads", suite="manoeuvre"),
-    EventEntry("kerb-strike", "fsae_mbs.events.kerb_strike",
-               "50 mm kerb in a bend: wheel loads, lift, yaw", suite="manoeuvre"),
-)  # fmt: skip
-#: Every event's name in registry order (the CLI's choices).
+    @property
+    def title(self) -> str:
+        return self.definition.title
+
+    @property
+    def suite(self) -> str:
+        return self.definition.suite
+
+    @property
+    def order(self) -> int:
+        return self.definition.order
+
+    @property
+    def inputs(self) -> tuple:
+        return self.definition.inputs
+
+
+@cache
+def _definition(entry: EventEntry):
+    """The checked ``EVENT`` of an entry's module (its name is the entry point's)."""
+    from fsae_mbs.events.definition import EventDefinition
+
+    declared = getattr(entry.load(), "EVENT", None)
+    if not isinstance(declared, EventDefinition):
+        raise InputError(
+            f"entry point {entry.name} = {entry.module!r} names no module declaring EVENT, "
+            "an EventDefinition", key=entry.name,
+        )  # fmt: skip
+    if declared.name != entry.name:
+        raise InputError(
+            f"entry point {entry.name!r} names a module whose EVENT is {declared.name!r}",
+            key=entry.name,
+        )
+    return declared
+
+
+#: Every registered event, by name (package metadata: no event module loads).
+EVENTS = tuple(
+    EventEntry(name, REGISTERED.entry_point(name).value) for name in sorted(REGISTERED.names())
+)
+#: Every event's name, sorted (the CLI's choices).
 NAMES = tuple(entry.name for entry in EVENTS)
-#: The FSAE tests, in the order ``run_all`` runs them.
-FSAE_NAMES = tuple(entry.name for entry in EVENTS if entry.suite == "fsae")
-#: The extra manoeuvres (docs/procedures.md, Extra manoeuvres).
-MANOEUVRE_NAMES = tuple(entry.name for entry in EVENTS if entry.suite == "manoeuvre")
 
 
 def entry(name: str) -> EventEntry:
@@ -87,19 +94,38 @@ def entry(name: str) -> EventEntry:
     Raises
     ------
     InputError
-        For a name the registry does not hold (naming the known ones).
+        For a name nobody registered (naming the registered ones).
     """
     for candidate in EVENTS:
         if candidate.name == name:
             return candidate
-    raise InputError(f"unknown event (known: {', '.join(NAMES)})", key=name)
+    # raises for a name nobody registered; else one registered since (plugins.refresh())
+    return EventEntry(name, REGISTERED.entry_point(name).value)
+
+
+def definition(name: str):
+    """The :class:`~fsae_mbs.events.definition.EventDefinition` of event ``name``."""
+    return entry(name).definition
+
+
+def in_run_order(suite: str) -> tuple[EventEntry, ...]:
+    """The events of ``suite`` by their declared order (ties: by name)."""
+    return tuple(sorted((e for e in EVENTS if e.suite == suite), key=lambda e: e.order))
+
+
+def __getattr__(name: str):
+    """:data:`FSAE_NAMES` and :data:`MANOEUVRE_NAMES`, which load every definition."""
+    suites = {"FSAE_NAMES": "fsae", "MANOEUVRE_NAMES": "manoeuvre"}
+    if name not in suites:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return tuple(event.name for event in in_run_order(suites[name]))
 
 
 def run_event(name: str, vehicle, **options):
-    """Run one event by its name; ``options`` go to its module's ``run`` (``procedure``,
-    ``quick``, ``backend``, ``progress`` and the event's own, such as the step-steer
-    series' ``tau_s``). Returns its :class:`~fsae_mbs.result.Outcome`."""
-    return entry(name).load().run(vehicle, **options)
+    """Run one event by its name; ``options`` go to its definition's ``run``
+    (``procedure``, ``quick``, ``backend``, ``progress`` and the event's own, such as the
+    step-steer series' ``tau_s``). Returns its :class:`~fsae_mbs.result.Outcome`."""
+    return definition(name).run(vehicle, **options)
 
 
 def run_all(
@@ -110,8 +136,8 @@ def run_all(
     progress: Callable[[str], None] | None = None,
     on_outcome: Callable[[str, object], None] | None = None,
 ) -> dict:
-    """Every FSAE test (:data:`FSAE_NAMES`) in registry order, each given its inputs from
-    the earlier ones.
+    """Every FSAE test (:data:`FSAE_NAMES`) in run order, each given its inputs from the
+    earlier ones.
 
     Parameters
     ----------
@@ -131,7 +157,7 @@ def run_all(
 
     progress = progress or _quiet
     outcomes: dict = {}
-    events = [event for event in EVENTS if event.suite == "fsae"]
+    events = in_run_order("fsae")
     for number, event in enumerate(events, 1):
         options = dict(quick=quick, backend=backend, progress=progress)
         for needed in event.inputs:
@@ -139,7 +165,7 @@ def run_all(
                 options[needed.option] = outcomes[needed.event].summary.get(needed.key)
         started = time.perf_counter()
         progress(f"[{number}/{len(events)}] {event.name} ...")
-        outcome = event.load().run(vehicle, **options)
+        outcome = event.definition.run(vehicle, **options)
         outcomes[event.name] = outcome
         wall = time.perf_counter() - started
         text = f"[{number}/{len(events)}] {event.name}: {outcome.status.value} ({wall:.0f} s wall)"

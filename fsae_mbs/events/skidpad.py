@@ -12,7 +12,6 @@ import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -31,16 +30,16 @@ from fsae_mbs.drivers import (
     WheelLiftAbort,
 )
 from fsae_mbs.drivers import Path as DrivingLine
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, plots
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.backend import RunOutput
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.events.search import SearchRun, limit_speed_search
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G
-
-NAME = "skidpad"
 
 
 @dataclass(frozen=True)
@@ -131,24 +130,16 @@ class Skidpad:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: Skidpad | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-    tuning=None,
-) -> Outcome:
-    """Skidpad: the highest stable entry speed, its first-circle time and steady figures."""
-    procedure = common.chosen(procedure, Skidpad, quick, vehicle)
-    runs: list[RunOutput] = []
+def search_limit(run: EventRun) -> None:
+    """The drives of the limit-speed search, one per entry speed; the search is
+    ``run.found`` and its best run's channels the ones kept."""
+    procedure, vehicle = run.procedure, run.vehicle
+    tuning = run.options["tuning"]
 
     def run_at(speed: float) -> SearchRun:
         event = procedure.event(vehicle, speed)
         end_time = procedure.end_distance_m / speed + 5.0
-        output = common.drive(vehicle, event, end_time, backend, tuning)
-        runs.append(output)
+        output = run.drive(event, end_time, tuning)
         outcome = output.driver.outcome
         stable = bool(outcome and outcome.completed and not output.error)
         reason = output.error or (outcome.reason if outcome else "no outcome")
@@ -158,12 +149,12 @@ def run(
 
     def report(search_run: SearchRun) -> None:
         verdict = "stable" if search_run.stable else f"unstable ({search_run.reason})"
-        progress(f"skidpad: {search_run.speed_m_per_s / KPH:.1f} km/h {verdict}")
+        run.progress(f"skidpad: {search_run.speed_m_per_s / KPH:.1f} km/h {verdict}")
 
     start = (
         procedure.search_start_kph * KPH if procedure.search_start_kph else _grip_guess(procedure)
     )
-    search = limit_speed_search(
+    run.found = limit_speed_search(
         run_at,
         start,
         procedure.search_step_kph * KPH,
@@ -171,24 +162,34 @@ def run(
         procedure.search_max_runs,
         on_run=report,
     )
-    best = search.best
-    summary = common.base_summary(NAME, vehicle, quick, runs, procedure.road_friction)
-    summary["search"] = _search_summary(search)
-    if best is None:
-        # every run a model error: the search could not be done
+    if run.found.best is not None:
+        run.kept = run.found.best.result
+
+
+#: The headline figures, None without a stable speed.
+HEADLINE_KEYS = ("circle_time_s", "speed_kph", "lat_acc_g", "roll_deg", "max_steering_wheel_deg")
+
+
+def figures(run: EventRun) -> dict:
+    """The search and the figures of its best run (the headline ones None without one)."""
+    search = run.found
+    values = {"search": _search_summary(search)}
+    if search.best is None:
+        return {**values, **dict.fromkeys(HEADLINE_KEYS)}
+    return {**values, **_figures(search.best.result, run.procedure)}
+
+
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Passed with a stable speed whose first circle completed; without one failed, or
+    error when every run was a model error (the search could not be done)."""
+    search, runs = run.found, run.outputs
+    if search.best is None:
         failed = Status.ERROR if runs and all(r.error for r in runs) else Status.FAILED
-        verdict = common.Verdict(failed, f"limit search: {search.reason}")
-        none = ("circle_time_s", "speed_kph", "lat_acc_g", "roll_deg", "max_steering_wheel_deg")
-        summary.update(dict.fromkeys(none))
-        return common.finish(NAME, vehicle, summary, verdict, runs)
-    verdict = common.Verdict(Status.PASSED, f"limit search {search.reason}")
-    summary.update(_figures(best.result, procedure))
+        return Verdict(failed, f"limit search: {search.reason}")
+    verdict = Verdict(Status.PASSED, f"limit search {search.reason}")
     if summary["circle_time_s"] is None:
         verdict.fail("the first circle was not completed")
-    plots_of = partial(write_plots, procedure=procedure)
-    return common.finish(
-        NAME, vehicle, summary, verdict, runs, result_run=best.result, plots=plots_of
-    )
+    return verdict
 
 
 def _search_summary(search) -> dict:
@@ -266,13 +267,13 @@ def _figures(output: RunOutput, procedure: Skidpad) -> dict:
     }
     time_steady = trace["time_s"][steady]
     model = output.channels
-    roll = common.channel_at(model, ch.ROLL_DEG, time_steady)
+    roll = ch.channel_at(model, ch.ROLL_DEG, time_steady)
     figures["roll_deg"] = None if roll is None else float(np.mean(roll))
-    camber = common.channels_at(model, ch.CAMBER_DEG, time_steady)
+    camber = ch.channels_at(model, ch.CAMBER_DEG, time_steady)
     figures["camber_deg"] = (
         None if camber is None else {k: float(np.mean(v)) for k, v in camber.items()}
     )
-    arb = common.channels_at(model, ch.ARB_TORQUE, time_steady)
+    arb = ch.channels_at(model, ch.ARB_TORQUE, time_steady)
     figures["arb_torque_nm"] = (
         None if arb is None else {k: float(np.mean(v)) for k, v in arb.items()}
     )
@@ -290,9 +291,10 @@ def key_figures(summary: dict) -> str:
 
 
 def write_plots(outcome: Outcome, folder: Path, procedure: Skidpad) -> list[Path]:
-    """``skidpad.png``: the run at the limit speed against distance, and its track."""
+    """``skidpad.png``: the run at the limit speed against distance, and its track (none
+    without a stable speed)."""
     trace = outcome.channels.get("driver_trace")
-    if trace is None:
+    if trace is None or outcome.summary["search"]["limit_speed_kph"] is None:
         return []
     model = outcome.channels.get("result")
     time_s = trace["time_s"]
@@ -301,10 +303,10 @@ def write_plots(outcome: Outcome, folder: Path, procedure: Skidpad) -> list[Path
         "lat. acc. [g]": trace["ay_m_per_s2"] / G,
         "steering wheel [deg]": np.degrees(trace["steering_wheel_rad"]),
     }
-    roll = common.channel_at(model, ch.ROLL_DEG, time_s)
+    roll = ch.channel_at(model, ch.ROLL_DEG, time_s)
     if roll is not None:
         series["roll [deg]"] = roll
-    camber = common.channels_at(model, ch.CAMBER_DEG, time_s)
+    camber = ch.channels_at(model, ch.CAMBER_DEG, time_s)
     if camber is not None:
         series["camber [deg]"] = camber
     path = procedure.path()
@@ -341,3 +343,19 @@ def skidpad_plot(distance_m, series: Mapping[str, np.ndarray | Mapping[str, np.n
         axis.set(xlabel="x [m]", ylabel="y [m]", aspect="equal")
         axis.legend(fontsize=8)
     return plots.save_figure(figure, file)
+
+
+EVENT = EventDefinition(
+    name="skidpad",
+    title="limit speed and circle time",
+    procedure=Skidpad,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    plot_arguments=lambda run: {"procedure": run.procedure},
+    suite="fsae",
+    order=50,
+    options=("tuning",),
+    drive=search_limit,
+)

@@ -30,14 +30,16 @@ from fsae_mbs.drivers import (
     Step,
     time_over,
 )
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, plots
+from fsae_mbs.events import channels as ch
+from fsae_mbs.events.definition import EventDefinition, Input
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.events.understeer import understeer_by_steering_wheel
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G
 
-NAME = "step-steer"
 #: The gradient's figures, None until two steady states give them.
 FIT_KEYS = (
     "k_us_rad_per_g", "slope_rad_per_g", "intercept_rad", "beta_gradient_deg_per_g",
@@ -103,37 +105,23 @@ class StepSteerSeries:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: StepSteerSeries | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-    tau_s: float | None = None,
-) -> Outcome:
-    """Step-steer series at constant speed: steady states and the understeer gradient.
+def figures(run: EventRun) -> dict:
+    """The steady states that close the steps and the understeer gradient through them.
 
-    ``tau_s``: the steering ratio of the Ackermann test, for delta_p = tau_s x
-    steering-wheel angle (None: the geometric estimate).
+    The run option ``tau_s`` is the steering ratio of the Ackermann test, for delta_p =
+    tau_s x steering-wheel angle (None: the geometric estimate).
     """
     from fsae_mbs.drivers import steering_ratio_estimate
 
-    procedure = common.chosen(procedure, StepSteerSeries, quick, vehicle)
-    progress(
-        f"step-steer: {procedure.steps} x {procedure.step_deg:g} deg "
-        f"at {procedure.speed_kph:g} km/h"
-    )
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.end_time_s, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
+    output, procedure, vehicle = run.output, run.procedure, run.vehicle
     trace = output.trace
     time_s = trace["time_s"]
+    tau_s = run.options["tau_s"]
     origin = "Ackermann test" if tau_s else "geometric estimate"
     tau_s = tau_s or steering_ratio_estimate(vehicle)
-    front_steer = common.front_steer_deg(output.channels, time_s)
+    front_steer = ch.front_steer_deg(output.channels, time_s)
     road_wheel = None if front_steer is None else np.radians(front_steer)
-    torque = common.channel_at(output.channels, "steering_wheel_torque_nm", time_s)
+    torque = ch.channel_at(output.channels, "steering_wheel_torque_nm", time_s)
     points, torques = [], []
     for record in output.driver.log:
         if not record.name.startswith("step") or record.end_time_s is None:
@@ -147,32 +135,41 @@ def run(
         held = None if torque is None else analysis.steady_mean(
             time_s, torque, record.end_time_s, procedure.steady_window_s)  # fmt: skip
         torques.append(held)
-    summary["steer_source"] = f"tau_s = {tau_s:.4f} x steering-wheel angle ({origin})"
-    summary["tau_s"] = float(tau_s)
-    summary["points"] = [
-        {**_point_summary(p, tau_s), "steering_wheel_torque_nm": held}
-        for p, held in zip(points, torques, strict=True)
-    ]
-    summary.update(dict.fromkeys(FIT_KEYS))
-    summary["tau_s_road_wheel"] = None
+    values = {
+        "steer_source": f"tau_s = {tau_s:.4f} x steering-wheel angle ({origin})",
+        "tau_s": float(tau_s),
+        "points": [
+            {**_point_summary(p, tau_s), "steering_wheel_torque_nm": held}
+            for p, held in zip(points, torques, strict=True)
+        ],
+        **dict.fromkeys(FIT_KEYS),
+        "tau_s_road_wheel": None,
+    }
     if len(points) >= 2:
         fit = _gradients(points, tau_s, vehicle.wheelbase_m, road_wheel is not None)
-        summary.update({key: fit[key] for key in FIT_KEYS})
-        summary["linear_points"] = fit["linear_points"]
-        summary["fit_speed_kph"] = fit["speed_m_per_s"] / KPH
+        values.update({key: fit[key] for key in FIT_KEYS})
+        values["linear_points"] = fit["linear_points"]
+        values["fit_speed_kph"] = fit["speed_m_per_s"] / KPH
         if road_wheel is not None:
             ratios = [p.steer_rad / p.steering_wheel_rad for p in points]
-            summary["tau_s_road_wheel"] = float(np.mean(ratios))
-    else:
-        verdict.fail(f"only {len(points)} steady state(s): no gradient")
-    if len(points) < procedure.steps and verdict.passed:
-        verdict.reason = f"{len(points)} of {procedure.steps} steps steady"
-    if output.driver.outcome is None or not output.driver.outcome.completed:
+            values["tau_s_road_wheel"] = float(np.mean(ratios))
+    return values
+
+
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Passed with two or more steady states, also when the series ends at the car's limit
+    (the reason says how many steps were steady)."""
+    steady, steps = len(summary["points"]), run.procedure.steps
+    if steady < 2:
+        verdict.fail(f"only {steady} steady state(s): no gradient")
+    if steady < steps and verdict.passed:
+        verdict.reason = f"{steady} of {steps} steps steady"
+    outcome = run.output.driver.outcome
+    if outcome is None or not outcome.completed:
         # the series ends at the limit: still a result
-        status = Status.PASSED if len(points) >= 2 else verdict.status
-        why = f"stopped after {len(points)} steady steps: {verdict.reason}"
-        verdict = common.Verdict(status, why)
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=write_plots)
+        status = Status.PASSED if steady >= 2 else verdict.status
+        return Verdict(status, f"stopped after {steady} steady steps: {verdict.reason}")
+    return verdict
 
 
 def _gradients(points, tau_s: float, wheelbase_m: float, with_road_wheel: bool) -> dict:
@@ -266,3 +263,19 @@ def step_steer_plot(lat_acc_g, steer_deg, side_slip_deg, fit_slope_deg_per_g, fi
         axis.grid(True, alpha=0.3)
     steer_axis.legend()
     return plots.save_figure(figure, file)
+
+
+EVENT = EventDefinition(
+    name="step-steer",
+    title="understeer gradient K_us at 50 km/h",
+    procedure=StepSteerSeries,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    progress_line=lambda p: f"step-steer: {p.steps} x {p.step_deg:g} deg at {p.speed_kph:g} km/h",
+    suite="fsae",
+    order=60,
+    inputs=(Input("tau_s", "ackermann", "tau_s"),),
+    options=("tau_s",),
+)

@@ -11,21 +11,20 @@ import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import partial
 from pathlib import Path
 
 import numpy as np
 
 from fsae_mbs.drivers import Constant, Event, MiniEvent, Road, WheelLiftAbort, time_over
-from fsae_mbs.events import analysis, common, plots
+from fsae_mbs.events import analysis, plots
 from fsae_mbs.events import channels as ch
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number, per_item
 from fsae_mbs.events.procedure import road_friction
+from fsae_mbs.events.runner import EventRun, Verdict
 from fsae_mbs.mbs.road import TiltingPlatform
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import G
-
-NAME = "tilt"
 
 
 @dataclass(frozen=True)
@@ -49,6 +48,11 @@ class TiltTest:
     @property
     def duration_s(self) -> float:
         return self.settle_s + self.max_angle_deg / self.rate_deg_per_s + self.ramp_s + self.hold_s
+
+    @property
+    def end_time_s(self) -> float:
+        """How long the model may run, s."""
+        return self.duration_s + 0.2
 
     @property
     def platform(self) -> TiltingPlatform:
@@ -85,46 +89,41 @@ class TiltTest:
         )  # fmt: skip
 
 
-def run(
-    vehicle,
-    procedure: TiltTest | None = None,
-    *,
-    quick=False,
-    backend=None,
-    progress: common.Progress = common.quiet,
-) -> Outcome:
-    """Tilt-table test: every tyre's normal force against platform angle."""
-    procedure = common.chosen(procedure, TiltTest, quick, vehicle)
-    progress(
-        f"tilt: platform to {procedure.max_angle_deg:g} deg at {procedure.rate_deg_per_s:g} deg/s"
-    )
-    output = common.drive(vehicle, procedure.event(vehicle), procedure.duration_s + 0.2, backend)
-    summary = common.base_summary(NAME, vehicle, quick, [output], procedure.road_friction)
-    verdict = common.run_verdict(output)
+def figures(run: EventRun) -> dict:
+    """Each tyre's lowest normal force and the angle of the lowest, the error of their sum
+    against the weight's component normal to the platform, the lift angle ({} without
+    normal-force channels)."""
+    output, procedure = run.output, run.procedure
     forces = normal_forces(output.channels)
     if forces is None:
-        verdict.error("the model gave no normal-force channels")
-        return common.finish(NAME, vehicle, summary, verdict, [output])
+        return {}
     time_s = output.channel(ch.TIME)
     angle = platform_angle_deg(output.channels, procedure)
-    figures = analysis.tilt_summary(angle, forces, procedure.min_normal_force_n)
+    values = analysis.tilt_summary(angle, forces, procedure.min_normal_force_n)
+    values.pop("passed")  # the verdict's
     total = sum(forces.values())
-    weight_n = vehicle.mass.total_mass_kg * G
+    weight_n = run.vehicle.mass.total_mass_kg * G
     weight = weight_n * np.cos(np.radians(angle))
     settled = time_s > procedure.settle_s
     error = np.abs(total - weight)[settled]
-    passed = figures.pop("passed")
-    summary.update(figures)
-    summary["max_fz_sum_error_n"] = float(error.max()) if error.size else None
-    summary["weight_n"] = float(weight_n)
+    values["max_fz_sum_error_n"] = float(error.max()) if error.size else None
+    values["weight_n"] = float(weight_n)
     # the event's one abort is the wheel lift (its mini-event ends on time otherwise)
     outcome = output.driver.outcome
     lifted = bool(outcome and not outcome.completed)
-    summary["lift_angle_deg"] = float(angle[-1]) if lifted else None
-    if not passed:
-        verdict.fail(f"{figures['lowest_wheel']} unloaded at {figures['angle_deg_at_min']:.1f} deg")
-    plots_of = partial(write_plots, procedure=procedure)
-    return common.finish(NAME, vehicle, summary, verdict, [output], plots=plots_of)
+    values["lift_angle_deg"] = float(angle[-1]) if lifted else None
+    return values
+
+
+def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
+    """Error without normal forces; failed when a tyre's load fell to the minimum."""
+    if normal_forces(run.output.channels) is None:
+        verdict.error("the model gave no normal-force channels")
+        return verdict
+    minimum = run.procedure.min_normal_force_n
+    if not all(value > minimum for value in summary["min_fz_n"].values()):
+        verdict.fail(f"{summary['lowest_wheel']} unloaded at {summary['angle_deg_at_min']:.1f} deg")
+    return verdict
 
 
 def normal_forces(model) -> dict[str, np.ndarray] | None:
@@ -175,3 +174,20 @@ def tilt_plot(angle_deg, normal_forces_n: Mapping[str, np.ndarray], file: Path) 
     axis.legend()
     axis.grid(True, alpha=0.3)
     return plots.save_figure(figure, file)
+
+
+EVENT = EventDefinition(
+    name="tilt",
+    title="tilt table: normal forces against platform angle",
+    procedure=TiltTest,
+    analysis=figures,
+    verdict=judge,
+    key_figures=key_figures,
+    plots=write_plots,
+    plot_arguments=lambda run: {"procedure": run.procedure},
+    progress_line=lambda p: (
+        f"tilt: platform to {p.max_angle_deg:g} deg at {p.rate_deg_per_s:g} deg/s"
+    ),
+    suite="fsae",
+    order=10,
+)

@@ -7,15 +7,19 @@ The file (read by :func:`fsae_mbs.drivers.load_event`) gives the manoeuvre; its
   reason, the times and distance, the peaks of speed, accelerations, yaw rate, side-slip
   and steering, the mini-event log and, from the model, the extreme normal forces; one
   plot of the main channels against time.
-- the name of a registered event (``"brake"``, ``"j-turn"``, ...): that event's own
-  ``run`` with its default procedure (or quick variant) and analysis, the file's event
+- the name of a registered event of one drive (``"brake"``, ``"j-turn"``, ...): that
+  event run with its default procedure (or quick variant) and analysis, the file's event
   played in place of the event's own. Its analysis finds the phases by mini-event name,
   so the file keeps the names of the shipped file it was copied from (``events/*.toml``).
+
+Either way the run goes through the one event runner (:mod:`fsae_mbs.events.runner`):
+the generic analysis is :data:`GENERIC`, with the file's event as its procedure.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -23,15 +27,14 @@ import numpy as np
 from fsae_mbs.drivers import Event, load_event
 from fsae_mbs.drivers.event_file import run_options
 from fsae_mbs.errors import InputError
-from fsae_mbs.events import bend, common, registry
+from fsae_mbs.events import bend, registry
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.backend import FullModelBackend
+from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
+from fsae_mbs.events.runner import EventRun, Progress, quiet
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
-
-#: Registered events that make several runs (a speed search): no file replaces them.
-SEARCHING = ("skidpad",)
 
 
 def run_file(
@@ -40,7 +43,7 @@ def run_file(
     *,
     quick: bool = False,
     backend=None,
-    progress: common.Progress = common.quiet,
+    progress: Progress = quiet,
     road_friction: float | None = None,
 ) -> Outcome:
     """Run the event of ``file`` on ``vehicle`` and analyse it as the file says.
@@ -64,8 +67,9 @@ def run_file(
     progress(f"{event.name}: from {file.name}, analysis {analysis}")
     if analysis == "generic":
         return run_generic(event, vehicle, end_time_s, backend, quick)
-    if analysis in SEARCHING or analysis not in registry.NAMES:
-        known = ", ".join(n for n in registry.NAMES if n not in SEARCHING)
+    if analysis not in registry.NAMES or not registry.definition(analysis).takes_event_files:
+        # an event of several drives (the skidpad's search) has no file to replace
+        known = ", ".join(n for n in registry.NAMES if registry.definition(n).takes_event_files)
         raise InputError(f"'{analysis}' is not an analysis (known: generic, {known})",
                          file=file, key="analysis")  # fmt: skip
     played = PlayFileEvent(event, backend or FullModelBackend(), end_time_s)
@@ -92,16 +96,33 @@ class PlayFileEvent:
                             output_interval_s=output_interval_s)  # fmt: skip
 
 
+@dataclass(frozen=True)
+class FileEvent:
+    """A file's event as a procedure: played as written (also in the quick variant), on
+    the file's road, for the file's end time."""
+
+    played: Event
+    end_time_s: float
+    road_friction: float | None = None  #: None: the vehicle's road
+
+    def quick(self) -> FileEvent:
+        return self
+
+    def event(self, vehicle=None) -> Event:
+        return self.played
+
+
 def run_generic(event: Event, vehicle, end_time_s: float, backend, quick: bool) -> Outcome:
     """Drive ``event``; passed when it completed; the generic summary and plot."""
-    output = common.drive(vehicle, event, end_time_s, backend)
-    road = event.road.friction_scale
-    summary = common.base_summary(event.name, vehicle, quick, [output], road)
-    summary["analysis"] = "generic"
-    summary["description"] = event.description
-    summary.update(generic_figures(output))
-    verdict = common.run_verdict(output)
-    return common.finish(event.name, vehicle, summary, verdict, [output], plots=write_plots)
+    procedure = FileEvent(event, end_time_s, event.road.friction_scale)
+    generic = dataclasses.replace(GENERIC, name=event.name)
+    return generic.run(vehicle, procedure, quick=quick, backend=backend)
+
+
+def generic_analysis(run: EventRun) -> dict:
+    """The analysis's name, the file's description and :func:`generic_figures`."""
+    description = run.procedure.played.description
+    return {"analysis": "generic", "description": description, **generic_figures(run.output)}
 
 
 def generic_figures(output) -> dict:
@@ -157,3 +178,14 @@ def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
     log = outcome.summary.get("mini_events") or []
     marks = [record["start_time_s"] for record in log[1:]]
     return bend.motion_plot(outcome, folder, "event.png", outcome.name, marks, loads=True)
+
+
+#: The generic analysis of an event file (named after the file's event when it runs).
+GENERIC = EventDefinition(
+    name="generic",
+    title="a user's event file: end reason, times, peaks",
+    procedure=FileEvent,
+    analysis=generic_analysis,
+    key_figures=key_figures,
+    plots=write_plots,
+)

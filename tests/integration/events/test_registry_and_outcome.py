@@ -1,6 +1,7 @@
-"""The registry is the one list of events (the CLI offers exactly its names, in its order,
-and every entry's module holds the event's parts); an event's Outcome survives pickling
-(studies send it between processes) and ``save`` writes the files the CLI promises."""
+"""The registry is the one list of events (the CLI offers exactly its names, lists them in
+run order, and every entry's module declares the event's parts); an event's Outcome
+survives pickling (studies send it between processes) and ``save`` writes the files the
+CLI promises."""
 
 import json
 import pickle
@@ -14,6 +15,7 @@ from support import REFERENCE_CAR
 from fsae_mbs import load_vehicle
 from fsae_mbs.cli import build_parser
 from fsae_mbs.events import registry
+from fsae_mbs.events.definition import LAST, EventDefinition
 from fsae_mbs.result import Outcome, Status
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -46,14 +48,19 @@ def test_event_help_cites_the_repository_docs_only():
     assert set(re.findall(r"[\w./]*\.md", text)) == {"docs/procedures.md", "docs/event_files.md"}
 
 
-def test_every_entry_names_a_module_with_the_events_parts():
-    for position, entry in enumerate(registry.EVENTS):
-        module = entry.load()
-        assert module.NAME == entry.name
-        assert callable(module.run) and callable(module.key_figures)
-        assert callable(module.write_plots)
-        earlier = registry.NAMES[:position]
+def test_every_entry_names_a_module_declaring_the_events_parts():
+    run_order = [*registry.FSAE_NAMES, *registry.MANOEUVRE_NAMES]
+    assert sorted(run_order) == sorted(registry.NAMES)
+    for entry in registry.EVENTS:
+        event = entry.load().EVENT
+        assert isinstance(event, EventDefinition) and event.name == entry.name
+        assert callable(event.analysis) and callable(event.key_figures) and callable(event.plots)
+        procedure = event.procedure()
+        assert callable(procedure.quick) and (event.drive or procedure.end_time_s > 0.0)
+        earlier = run_order[: run_order.index(entry.name)]
         assert all(needed.event in earlier for needed in entry.inputs), entry
+    # the package's own hold the orders below a plug-in's default one
+    assert all(entry.order < LAST for entry in registry.EVENTS)
 
 
 def test_an_unknown_event_is_refused_naming_the_known_ones():

@@ -105,7 +105,7 @@ def test_acceleration_photocells_and_upshifts(vehicle):
 def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle):
     # one run below the limit, no search
     procedure = dataclasses.replace(Skidpad().quick(), search_start_kph=36.0, search_max_runs=1)
-    report = skidpad.run(vehicle, procedure)
+    report = skidpad.EVENT.run(vehicle, procedure)
     summary = report.summary
     assert summary["passed"], summary["reason"]
     speed = summary["speed_kph"] * KPH

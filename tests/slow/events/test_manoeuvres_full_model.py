@@ -43,7 +43,7 @@ def test_power_off_tucks_the_car_in(vehicle):
     11.2 deg/s at 0.065 m, so the test asserts the sign, not that ordering.)"""
     for lever in (0.035, 0.065):  # m: the shorter lever is the stiffer rear
         car = with_values(vehicle, rear__arb_rocker_lever_m=lever)
-        outcome = power_on_off.run(car, quick=True)
+        outcome = power_on_off.EVENT.run(car, quick=True)
         assert outcome.passed, outcome.reason
         assert outcome.summary["power_off_yaw_rate_change_deg_per_s"] > 1.0, lever
         assert outcome.metrics["side_slip_rate_rms_deg_per_s"] > 0.0
@@ -52,7 +52,8 @@ def test_power_off_tucks_the_car_in(vehicle):
 def test_braking_in_a_turn_yaw_follows_the_brake_balance(vehicle):
     summaries = {}
     for balance in (0.3, 0.75):  # with the calibrated 1250 N m brakes
-        outcome = brake_in_turn.run(with_values(vehicle, brake_balance_front=balance), quick=True)
+        car = with_values(vehicle, brake_balance_front=balance)
+        outcome = brake_in_turn.EVENT.run(car, quick=True)
         assert outcome.passed, outcome.reason
         summaries[balance] = outcome.summary
     # more of the braking on the rear turns the car into the bend (with the calibrated
@@ -67,7 +68,7 @@ def test_j_turn_yaw_response_slows_and_gain_rises_with_speed(vehicle):
     figures = {}
     for speed in (40.0, 70.0):
         procedure = dataclasses.replace(j_turn.JTurn(), speed_kph=speed)
-        outcome = j_turn.run(vehicle, procedure, quick=True)
+        outcome = j_turn.EVENT.run(vehicle, procedure, quick=True)
         assert outcome.passed, outcome.reason
         figures[speed] = outcome.summary
     slow, fast = figures[40.0], figures[70.0]
@@ -83,7 +84,7 @@ def test_lane_change_is_harder_when_faster(vehicle):
     figures = {}
     for speed in (40.0, 50.0):
         procedure = dataclasses.replace(lane_change.LaneChange(), speed_kph=speed)
-        outcome = lane_change.run(vehicle, procedure, quick=True)
+        outcome = lane_change.EVENT.run(vehicle, procedure, quick=True)
         assert outcome.passed, outcome.reason
         figures[speed] = outcome.summary
     for key in ("max_lat_acc_g", "max_yaw_rate_deg_per_s", "max_steering_wheel_rate_deg_per_s"):
@@ -94,7 +95,7 @@ def test_kerb_strike_loads_grow_with_kerb_height(vehicle):
     figures = {}
     for height in (0.025, 0.05):
         procedure = dataclasses.replace(kerb_strike.KerbStrike(), kerb_height_m=height)
-        outcome = kerb_strike.run(vehicle, procedure, quick=True)
+        outcome = kerb_strike.EVENT.run(vehicle, procedure, quick=True)
         assert outcome.passed, outcome.reason
         figures[height] = outcome.summary
     low, high = figures[0.025], figures[0.05]
