@@ -26,8 +26,9 @@ from fsae_mbs.track import load_track
 from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
 #: Set-up parameters the quasi-static model does not see (dampers act in transients only;
-#: static toe only moves where on the slip curve the peak is reached).
-NO_EFFECT = ("damper_clicks", "static_toe_deg")
+#: static toe only moves where on the slip curve the peak is reached; the spring perch
+#: moves the multibody model's static ride height, and the lap keeps the design position).
+NO_EFFECT = ("damper_clicks", "static_toe_deg", "spring_perch_offset_mm")
 
 
 def run_lap_command(

@@ -10,7 +10,8 @@ Method (exudyn_notes "Pitfalls": the driving model has no in-plane stiffness at 
    its contact point, in-plane "parking" springs at the contact points, and the coil-overs
    rigid at their design length. Its equilibrium is the design position on the tyres; the
    forces in the rigid coil-overs are the spring preloads that make the design position
-   the static position.
+   the static position, whatever the car's mass; the set-up's spring perch offset adds
+   spring rate x offset to them (a perch wound down: the axle sits higher).
 2. The same build with the real springs at those preloads (and, for a start at speed, the
    downforce of that speed) gives the static state the dynamic run starts from (same node
    order: its coordinates copy straight across).
@@ -145,7 +146,8 @@ def relax(model: Model, runtime: ModelRuntime, time_s: float = 0.0) -> int:
 
 
 def spring_preloads(vehicle, road: Road | None = None, gravity_m_per_s2: float = G) -> list:
-    """Coil-over forces (compression positive, N) that hold the design position at rest."""
+    """Coil-over forces at design length (compression positive, N): those that hold the
+    design position at rest, plus spring rate x the set-up's ``spring_perch_offset_mm``."""
     model = build_model(
         vehicle, road, static=True, lock_suspension=True, gravity_m_per_s2=gravity_m_per_s2
     )
@@ -154,9 +156,9 @@ def spring_preloads(vehicle, road: Road | None = None, gravity_m_per_s2: float =
     preloads = []
     for item in model.corners:
         # a distance constraint's force is positive in compression
-        preloads.append(
-            float(model.mbs.GetObjectOutput(item.spring_lock, exu.OutputVariableType.Force))
-        )
+        holding = float(model.mbs.GetObjectOutput(item.spring_lock, exu.OutputVariableType.Force))
+        settings = vehicle.setup.axle(item.corner.axle)
+        preloads.append(holding + settings.spring_rate_n_per_m * settings.spring_perch_offset_m)
     return preloads
 
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.schema import Table
-from fsae_mbs.units import KPA
+from fsae_mbs.units import KPA, MM
 
 CLICK_RANGE = (0, 5)  #: clicker positions of each damper adjuster
 _CLICKS = re.compile(r"^\s*C([0-5])([0-5])\s+R([0-5])([0-5])\s*$")
@@ -64,6 +64,14 @@ class AxleSetup:
         Coil spring rate, N/m.
     damper_clicks : DamperClicks
         Damper clicker positions.
+    spring_perch_offset_m : float
+        How far the spring perch is wound down from where it holds the design position,
+        m: the spring is that much more compressed at the coil-over's design length (its
+        preload grows by spring rate x offset), so a positive offset raises the axle, by
+        about offset / spring motion ratio at the wheel. 0 (the default) is the perch
+        that holds the design position at the car's own mass, whatever that mass is.
+        The multibody model's static solver applies it; the kinematic and lap layers
+        keep the design position.
     """
 
     tyre_pressure_pa: float
@@ -72,6 +80,7 @@ class AxleSetup:
     arb_rocker_lever_m: float
     spring_rate_n_per_m: float
     damper_clicks: DamperClicks
+    spring_perch_offset_m: float = 0.0
 
 
 #: File key -> (field, factor to SI, lower, upper bound in file units).
@@ -81,7 +90,10 @@ AXLE_KEYS: dict[str, tuple[str, float, float, float]] = {
     "static_toe_deg": ("static_toe_rad", math.pi / 180.0, -3.0, 3.0),
     "arb_rocker_lever_m": ("arb_rocker_lever_m", 1.0, 0.010, 0.100),
     "spring_rate_n_per_m": ("spring_rate_n_per_m", 1.0, 5.0e3, 5.0e5),
+    "spring_perch_offset_mm": ("spring_perch_offset_m", MM, -20.0, 20.0),
 }
+#: File keys a set-up may leave out, with the value they then take (file units).
+AXLE_DEFAULTS = {"spring_perch_offset_mm": 0.0}
 BRAKE_BALANCE_RANGE = (0.30, 0.85)
 
 
@@ -174,7 +186,12 @@ class Setup:
 def _axle_from_table(table: Table) -> AxleSetup:
     table.known(*AXLE_KEYS, "damper_clicks")
     values = {
-        field: factor * table.number(key, low, high)
+        field: factor * table.number(key, low, high, **_default_of(key))
         for key, (field, factor, low, high) in AXLE_KEYS.items()
     }
     return AxleSetup(damper_clicks=table.parsed("damper_clicks", DamperClicks.parse), **values)
+
+
+def _default_of(key: str) -> dict:
+    """``{"default": value}`` for a key a set-up may leave out, else nothing."""
+    return {"default": AXLE_DEFAULTS[key]} if key in AXLE_DEFAULTS else {}

@@ -49,6 +49,21 @@ def test_unknown_key_in_setup_file_names_file_and_key(tmp_path):
     assert "bad.toml" in str(caught.value) and "rear.heave_spring" in str(caught.value)
 
 
+def test_spring_perch_offset_is_optional_and_in_file_units(tmp_path):
+    """Guards the set-up key for ride height: absent (older set-up files) it is 0, the
+    perch that holds the design position; it reads in mm, within +-20 mm."""
+    without = tmp_path / "old.toml"
+    without.write_text(BASELINE.read_text().replace("spring_perch_offset_mm = 0.0", "# none"))
+    assert "spring_perch_offset_mm =" not in without.read_text()
+    assert load_setup(without) == load_setup(BASELINE)
+    assert load_setup(without).rear.spring_perch_offset_m == 0.0
+    raised = load_setup(BASELINE).with_values({"front.spring_perch_offset_mm": 2.5})
+    assert raised.front.spring_perch_offset_m == pytest.approx(2.5e-3)
+    assert raised.to_dict()["front"]["spring_perch_offset_mm"] == pytest.approx(2.5)
+    with pytest.raises(InputError, match="front.spring_perch_offset_mm"):
+        load_setup(BASELINE).with_values({"front.spring_perch_offset_mm": 25.0})
+
+
 def test_damper_clicks_parse_and_print():
     clicks = DamperClicks.parse("C05 R42")
     assert (clicks.bump_low, clicks.bump_high, clicks.rebound_low, clicks.rebound_high) == (
