@@ -29,6 +29,7 @@ import numpy as np
 from fsae_mbs import load_vehicle
 from fsae_mbs.drivers.interface import DriverInputs
 from fsae_mbs.mbs import Simulation, SimulationSettings, tyre_force
+from fsae_mbs.mbs import channels as channels_module
 from fsae_mbs.mbs import runtime as runtime_module
 from fsae_mbs.mbs import simulation as simulation_module
 
@@ -70,7 +71,7 @@ class Timers:
             runtime_module.ModelRuntime,
             "apply_controls",
         ),
-        "  result rows (channel_values)": (runtime_module.ModelRuntime, "channel_values"),
+        "  result rows (channel values)": (channels_module.ChannelRecorder, "values"),
         "  driver call": (simulation_module.Simulation, "_call_driver"),
     }
 

@@ -7,8 +7,9 @@ of mass); chassis-axis quantities say so. SI units inside; channel names carry u
 four tyres at their contact points, aerodynamics, engine, clutch, differential and brakes
 from the state at the start of the step and the driver's inputs, writes the loads and the
 friction elements' parameters, sets the coil-overs to their four-slope damper and
-end-stop segments, and moves the steering rack. It also produces every result channel
-of that instant (:meth:`channel_values`), so that what is recorded is exactly what acted.
+end-stop segments, and moves the steering rack. What it evaluated (state, tyre records,
+coil-over motion, driveline torques) stays on it for the result channels of that instant
+(:class:`~fsae_mbs.mbs.channels.ChannelRecorder`).
 """
 
 from __future__ import annotations
@@ -18,7 +19,8 @@ import math
 from fsae_mbs.drivers.interface import DriverInputs
 from fsae_mbs.errors import SimulationError
 from fsae_mbs.mbs._exudyn import exu
-from fsae_mbs.mbs.builder import CARRIER, CRANK, SPIN_RL, SPIN_RR, Model
+from fsae_mbs.mbs.builder import CARRIER, CRANK, Model
+from fsae_mbs.mbs.channels import CODES
 from fsae_mbs.mbs.geometry import DRIVELINE_INERTIA_KG_M2
 from fsae_mbs.mbs.powertrain import (
     BrakeLaw,
@@ -30,84 +32,11 @@ from fsae_mbs.mbs.powertrain import (
     lsd_capacity_nm,
     rotor_gyroscopic_moment_nm,
 )
-from fsae_mbs.mbs.steering import steering_wheel_torque_nm
 from fsae_mbs.mbs.tyre_force import WheelContact, WheelTyre
-from fsae_mbs.units import RPM
 
 OV = exu.OutputVariableType
-_ACC = OV.Acceleration
-_DEG = 180.0 / math.pi
-CODES = ("fl", "fr", "rl", "rr")
 #: Lag of the limited-slip differential's torque sensing (ramp and clutch packs), s.
 LSD_SENSING_TIME_CONSTANT_S = 0.05
-AXLE_NAMES = ("front", "rear")
-
-
-def channel_names() -> list[str]:
-    """Every result channel, in the order of :meth:`ModelRuntime.channel_values`.
-
-    Definitions (ground frame ISO 8855; "chassis axes" turn with the chassis):
-
-    - ``chassis_x/y/z_m``: centre of mass; ``chassis_v*`` and ``chassis_a*``: its velocity
-      and (kinematic, gravity-free) acceleration in chassis axes; ``speed_m_per_s``:
-      horizontal speed; ``distance_m``: path length travelled;
-    - ``chassis_roll/pitch/yaw_deg``: z-y-x (yaw, pitch, roll) angles of the chassis axes;
-      roll positive right side down, pitch positive nose down, yaw positive left
-      (unwrapped); rates in chassis axes; ``sideslip_deg = atan2(vy, vx)``;
-    - ``ride_height_front/rear_mm``: the ``ride_height`` hardpoints above the road (along
-      its normal), mean of left and right;
-    - per wheel ``fx, fy, fz, mz``: tyre forces and aligning moment at the contact point
-      in its ISO-W axes (``fz`` the normal load); ``slip_ratio``, ``slip_angle``: the
-      transient slips fed to PAC2002 (ISO signs); ``camber``: to the road, + top outboard;
-      ``toe``: to the chassis, + toe-in; ``steer``: road-wheel angle to the chassis,
-      + left; ``spin``: relative to the upright, + rolling forward; ``wheel_travel``:
-      wheel centre along chassis z from design, + bump; ``tyre_deflection``: radial;
-    - per corner ``spring_travel`` (+ compression from design), ``spring_force`` (coil
-      spring with preload, + compression), ``damper_velocity`` (+ extension),
-      ``damper_force`` (four-slope curve, + resisting extension), ``end_stop_force``
-      (+ bump stop, - rebound stop), ``brake_torque`` (+ resisting forward spin),
-      ``drive_torque`` (driveline torque on the wheel, + driving);
-    - ``arb_torque_*_nm``: torque in the anti-roll torsion bar, ``arb_twist_*_deg`` its
-      twist; ``rack_travel_mm``: the rack's travel on the chassis, + towards the left (a
-      compliant steering gives way from p x steering-wheel angle); ``engine_torque_nm``:
-      net engine torque on the crank (before the driveline's losses);
-      ``clutch_torque_nm``: torque the clutch passes from crank to gearbox (+ when the
-      engine drives); ``throttle``, ``brake``, ``clutch``,
-      ``gear``, ``steering_wheel_deg``: the driver's inputs; ``steering_wheel_torque_nm``:
-      the torque the driver holds against the tie-rod forces (+ steering left), from the
-      steering element's force on the rack.
-    """
-    names = [
-        "time_s",
-        "chassis_x_m", "chassis_y_m", "chassis_z_m",
-        "chassis_vx_m_per_s", "chassis_vy_m_per_s", "chassis_vz_m_per_s", "speed_m_per_s",
-        "chassis_ax_m_per_s2", "chassis_ay_m_per_s2", "chassis_az_m_per_s2",
-        "chassis_roll_deg", "chassis_pitch_deg", "chassis_yaw_deg",
-        "chassis_roll_rate_deg_per_s", "chassis_pitch_rate_deg_per_s", "yaw_rate_deg_per_s",
-        "sideslip_deg", "distance_m",
-        "ride_height_front_mm", "ride_height_rear_mm",
-        "downforce_n", "drag_n",
-    ]  # fmt: skip
-    for code in CODES:
-        names += [
-            f"fx_{code}_n", f"fy_{code}_n", f"fz_{code}_n", f"mz_{code}_nm",
-            f"slip_ratio_{code}", f"slip_angle_{code}_deg", f"camber_{code}_deg",
-            f"toe_{code}_deg", f"steer_{code}_deg", f"spin_{code}_rad_per_s",
-            f"wheel_travel_{code}_mm", f"tyre_deflection_{code}_mm",
-            f"spring_travel_{code}_mm", f"spring_force_{code}_n",
-            f"damper_velocity_{code}_m_per_s", f"damper_force_{code}_n",
-            f"end_stop_force_{code}_n", f"brake_torque_{code}_nm", f"drive_torque_{code}_nm",
-        ]  # fmt: skip
-    names += [
-        "arb_torque_front_nm", "arb_torque_rear_nm", "arb_twist_front_deg", "arb_twist_rear_deg",
-        "steering_wheel_deg", "steering_wheel_torque_nm", "rack_travel_mm",
-        "engine_speed_rpm", "engine_torque_nm", "clutch_torque_nm", "gear",
-        "throttle", "brake", "clutch",
-    ]  # fmt: skip
-    return names
-
-
-CHANNELS = tuple(channel_names())
 
 
 def _to_body(rot, g) -> list[float]:
@@ -121,20 +50,8 @@ def _to_body(rot, g) -> list[float]:
     ]
 
 
-def four_slope_force(damper, v: float) -> float:
-    """Scalar four-slope damper force (docs/procedures.md), N, rebound (extension) positive."""
-    v0r, v0b = damper.knee_rebound_m_per_s, -damper.knee_bump_m_per_s
-    if v > v0r:
-        return damper.rebound_high * (v - v0r) + damper.rebound_low * v0r
-    if v > 0.0:
-        return damper.rebound_low * v
-    if v > v0b:
-        return damper.bump_low * v
-    return damper.bump_high * (v - v0b) + damper.bump_low * v0b
-
-
 class ModelRuntime:
-    """Per-step force computation and channel output of one :class:`Model`.
+    """Per-step force computation of one :class:`Model`.
 
     Parameters
     ----------
@@ -147,6 +64,27 @@ class ModelRuntime:
         A wheel off the road longer than this is an error (None: never).
     max_wheel_lift_m : float
         A tyre this far clear of the road is an error, m.
+
+    Attributes
+    ----------
+    state, spins
+        The state evaluated last (:meth:`read_state`): chassis and uprights, driveline
+        speeds (rad/s).
+    results : list
+        Per wheel: the tyre's record, spin axis and road normal of that state
+        (:meth:`~fsae_mbs.mbs.tyre_force.WheelContact.evaluate`).
+    coilover_motion : list of (float, float)
+        Per corner: coil-over length (m) and extension speed (m/s) of the last step.
+    design_lengths, spring_rates, dampers, end_stops : list
+        Per corner: coil-over length at design (m), spring rate (N/m), damper curve and
+        end stops.
+    downforce, drag : float
+        Aerodynamic loads of that state, N.
+    engine_torque, clutch_torque, t_carrier, lsd_force : float
+        Engine torque on the crank, clutch torque on it, torque into the differential and
+        the limited-slip differential's torque of the last step, N m (0 parked).
+    inputs, gear
+        The driver's inputs in force and the gear engaged.
     """
 
     def __init__(
@@ -179,15 +117,8 @@ class ModelRuntime:
         self.aero = vehicle.aero
         self.spin_inertia = vehicle.mass.wheel_spin_inertia_kg_m2
         chassis = model.masses.chassis
-        self.chassis_centre = tuple(map(float, chassis.centre_m))
         # plain floats for the per-step math (numpy scalars are ~10x slower there)
         self.spin_axes = [tuple(map(float, item.spin_local_axis)) for item in model.corners]
-        self.ride_height_points = [
-            tuple(map(float, item.ride_height_local)) for item in model.corners
-        ]
-        self.design_wheel_z = [
-            float(item.corner.wheel_center[2] - chassis.centre_m[2]) for item in model.corners
-        ]
         x_front = vehicle.front.axle_x_m - chassis.centre_m[0]
         x_rear = vehicle.rear.axle_x_m - chassis.centre_m[0]
         cp_front = vehicle.aero.centre_of_pressure_front
@@ -201,10 +132,9 @@ class ModelRuntime:
         self.inputs = DriverInputs()
         self.gear = 0
         self.shift_cut_until = -1.0
-        self.distance = 0.0
-        self.yaw_unwrapped = 0.0
-        self.last_yaw = 0.0
         self.rack = 0.0
+        # driveline torques of the last step, N m (none before the first, nor parked)
+        self.engine_torque = self.clutch_torque = self.t_carrier = self.lsd_force = 0.0
         self.brake_level_next = 0.0
         self.lsd_torque = self._lsd_torque_next = 0.0
         self.airborne = [None] * 4
@@ -214,14 +144,14 @@ class ModelRuntime:
         self._segments = [None] * 4
         self._last_gear_ratio = None
         self._clutch_capacity_set = None
-        self._design_lengths = [item.corner.damper_length_m for item in model.corners]
-        self._spring_rates = [
+        self.design_lengths = [item.corner.damper_length_m for item in model.corners]
+        self.spring_rates = [
             vehicle.setup.axle(item.corner.axle).spring_rate_n_per_m for item in model.corners
         ]
-        self._dampers = [vehicle.damper(item.corner.axle) for item in model.corners]
-        self._stops = [vehicle.axle(item.corner.axle).end_stops for item in model.corners]
-        self._coil = [(c, 0.0) for c in self._design_lengths]
-        self._motion = (None, None)
+        self.dampers = [vehicle.damper(item.corner.axle) for item in model.corners]
+        self.end_stops = [vehicle.axle(item.corner.axle).end_stops for item in model.corners]
+        # coil-over length (m) and extension speed (m/s) of the last step, per corner
+        self.coilover_motion = [(c, 0.0) for c in self.design_lengths]
         self._index_bodies()
 
     # -- inputs --------------------------------------------------------------------
@@ -318,7 +248,7 @@ class ModelRuntime:
             # own rotation, wheel inertia included, is in its rigid-body equations)
             wx, wy, wz = ang
             gyro = self.spin_inertia * spins[i]
-            brake = self._brake_reaction(i)
+            brake = self.brake_reaction(i)
             mx = moment[0] - gyro * (wy * e[2] - wz * e[1]) + brake * e[0]
             my = moment[1] - gyro * (wz * e[0] - wx * e[2]) + brake * e[1]
             mz = moment[2] - gyro * (wx * e[1] - wy * e[0]) + brake * e[2]
@@ -375,14 +305,6 @@ class ModelRuntime:
         self.rack = rack
         self.mbs.SetObjectParameter(self.model.rack_connector, "offset", rack)
 
-    def _rack_output(self) -> tuple[float, float]:
-        """Rack travel, m, and the steering element's force on it, N (0, 0 without a rack)."""
-        connector = self.model.rack_connector
-        if connector is None:
-            return 0.0, 0.0
-        travel = self.mbs.GetObjectOutput(connector, OV.Displacement)
-        return float(travel), float(self.mbs.GetObjectOutput(connector, OV.Force))
-
     def _tyre_linearisation(self, i, record, n):
         """Set the linear tyre spring along the road normal; return its damping (3)."""
         rho = record[9]
@@ -403,7 +325,7 @@ class ModelRuntime:
         self._tyre_spring[i] = (k, c, n)
         return damping
 
-    def _brake_reaction(self, i) -> float:
+    def brake_reaction(self, i) -> float:
         """Brake torque of the disc, N m: on the upright about the spin axis (the reaction)
         and the ``brake_torque`` channel (0 with the brake off, without asking Exudyn)."""
         if self._brakes_set[i] <= 0.0:
@@ -448,10 +370,10 @@ class ModelRuntime:
             # the length as Exudyn's Distance output computes it, one call fewer per corner
             length = math.sqrt(disp[0] * disp[0] + disp[1] * disp[1] + disp[2] * disp[2])
             speed = (disp[0] * vel[0] + disp[1] * vel[1] + disp[2] * vel[2]) / length
-            self._coil[i] = (length, speed)
-            travel = length - self._design_lengths[i]  # extension positive
-            stops = self._stops[i]
-            k_s = self._spring_rates[i]
+            self.coilover_motion[i] = (length, speed)
+            travel = length - self.design_lengths[i]  # extension positive
+            stops = self.end_stops[i]
+            k_s = self.spring_rates[i]
             offset = -self.model.preloads_n[i]
             stiffness = k_s
             if travel < -stops.bump_clearance_m:
@@ -464,7 +386,7 @@ class ModelRuntime:
                 stop = 1
             else:
                 stop = 0
-            d = self._dampers[i]
+            d = self.dampers[i]
             if speed > d.knee_rebound_m_per_s:
                 slope, segment = d.rebound_high, 2
                 offset += (d.rebound_low - d.rebound_high) * d.knee_rebound_m_per_s
@@ -543,136 +465,5 @@ class ModelRuntime:
         momentum = self.crank_inertia * spins[CRANK] + DRIVELINE_INERTIA_KG_M2 * spins[CARRIER]
         return rotor_gyroscopic_moment_nm(self.state[0][3], spin_axis, momentum)
 
-    # -- channels ------------------------------------------------------------------
-    def chassis_motion(self):
-        """Chassis kinematics of the last evaluated state (for the driver and channels;
-        computed once per state)."""
-        if self._motion[0] is self.state:
-            return self._motion[1]
-        pos, vel, rot, ang = self.state[0]
-        xc = (rot[0], rot[3], rot[6])
-        yc = (rot[1], rot[4], rot[7])
-        zc = (rot[2], rot[5], rot[8])
-        acc = self.mbs.GetNodeOutput(self.model.chassis_node, _ACC).tolist()
-        vx = vel[0] * xc[0] + vel[1] * xc[1] + vel[2] * xc[2]
-        vy = vel[0] * yc[0] + vel[1] * yc[1] + vel[2] * yc[2]
-        vz = vel[0] * zc[0] + vel[1] * zc[1] + vel[2] * zc[2]
-        ax = acc[0] * xc[0] + acc[1] * xc[1] + acc[2] * xc[2]
-        ay = acc[0] * yc[0] + acc[1] * yc[1] + acc[2] * yc[2]
-        az = acc[0] * zc[0] + acc[1] * zc[1] + acc[2] * zc[2]
-        yaw = math.atan2(rot[3], rot[0])
-        pitch = -math.asin(max(-1.0, min(1.0, rot[6])))
-        roll = math.atan2(rot[7], rot[8])
-        wx = ang[0] * xc[0] + ang[1] * xc[1] + ang[2] * xc[2]
-        wy = ang[0] * yc[0] + ang[1] * yc[1] + ang[2] * yc[2]
-        wz = ang[0] * zc[0] + ang[1] * zc[1] + ang[2] * zc[2]
-        motion = pos, (vx, vy, vz), (ax, ay, az), (roll, pitch, yaw), (wx, wy, wz)
-        self._motion = (self.state, motion)
-        return motion
 
-    def advance_distance(self, dt: float) -> None:
-        """Integrate the path length of the centre of mass over the accepted step."""
-        vel = self.state[0][1]
-        self.distance += math.hypot(vel[0], vel[1]) * dt
-
-    def unwrapped_yaw(self, yaw: float) -> float:
-        delta = (yaw - self.last_yaw + math.pi) % (2.0 * math.pi) - math.pi
-        self.last_yaw = yaw
-        self.yaw_unwrapped += delta
-        return self.yaw_unwrapped
-
-    def channel_values(self, t: float) -> list[float]:
-        """Every channel of :data:`CHANNELS` at the last evaluated state."""
-        mbs, model = self.mbs, self.model
-        pos, v, a, angles, w = self.chassis_motion()
-        roll, pitch, yaw = angles
-        rot = self.state[0][2]
-        speed = math.hypot(v[0], v[1])
-        sideslip = math.atan2(v[1], v[0]) if speed > 0.5 else 0.0
-        ride = self._ride_heights(t)
-        values = [
-            t, pos[0], pos[1], pos[2], v[0], v[1], v[2], speed, a[0], a[1], a[2],
-            roll * _DEG, pitch * _DEG, yaw * _DEG,
-            w[0] * _DEG, w[1] * _DEG, w[2] * _DEG, sideslip * _DEG, self.distance,
-            ride[0] * 1e3, ride[1] * 1e3, self.downforce, self.drag,
-        ]  # fmt: skip
-        cpos = self.state[0][0]
-        for i, item in enumerate(model.corners):
-            record, e, n = self.results[i]
-            fx, fy, fz, mx, my, mz, kappa, alpha, gamma = record[:9]
-            side = item.corner.side
-            camber = -gamma if side == "left" else gamma
-            side_sign = 1.0 if side == "left" else -1.0
-            # spin axis in chassis axes -> steer and toe relative to the chassis
-            ex_c = e[0] * rot[0] + e[1] * rot[3] + e[2] * rot[6]
-            ey_c = e[0] * rot[1] + e[1] * rot[4] + e[2] * rot[7]
-            steer = math.atan2(-ex_c, ey_c)
-            toe = -side_sign * steer
-            # wheel travel: wheel centre along chassis z relative to design
-            upos = self.state[i + 1][0]
-            rel = (upos[0] - cpos[0], upos[1] - cpos[1], upos[2] - cpos[2])
-            z_local = rel[0] * rot[2] + rel[1] * rot[5] + rel[2] * rot[8]
-            design_z = self.design_wheel_z[i]
-            length, damper_speed = self._coil[i]
-            spring_travel = self._design_lengths[i] - length  # compression positive
-            spring_force = self.model.preloads_n[i] + self._spring_rates[i] * spring_travel
-            damper_force = four_slope_force(self._dampers[i], damper_speed)
-            stop_force = self._end_stop_force(i, -spring_travel)
-            brake = self._brake_reaction(i)
-            drive = self._drive_torque(i)
-            values += [
-                fx, fy, fz, mz, kappa, alpha * _DEG, camber * _DEG, toe * _DEG, steer * _DEG,
-                record[13], (z_local - design_z) * 1e3, record[9] * 1e3,
-                spring_travel * 1e3, spring_force, damper_speed, damper_force, stop_force,
-                brake, drive,
-            ]  # fmt: skip
-        twists = []
-        for axle in AXLE_NAMES:  # bar twist (r/h)(theta_l + theta_r)/2 and its torque
-            arb = model.arb[axle]
-            rocker_sum = -mbs.GetObjectOutput(arb["object"], OV.Displacement)
-            twists.append(0.5 * arb["lever_ratio"] * rocker_sum)
-        values += [model.arb[a]["bar_rate"] * tw for a, tw in zip(AXLE_NAMES, twists, strict=True)]
-        values += [tw * _DEG for tw in twists]
-        inputs = self.inputs
-        crank = self.spins[CRANK]
-        rack_travel, rack_force = self._rack_output()
-        wheel_torque = steering_wheel_torque_nm(rack_force, self.rack_per_rad)
-        values += [
-            inputs.steering_wheel_rad * _DEG, wheel_torque, rack_travel * 1e3, crank / RPM,
-            getattr(self, "engine_torque", 0.0), getattr(self, "clutch_torque", 0.0),
-            float(self.gear), inputs.throttle, inputs.brake, inputs.clutch,
-        ]  # fmt: skip
-        return values
-
-    def _end_stop_force(self, i, extension):
-        """Force of the bump (compression, > 0) or rebound (< 0) stop at ``extension``, N."""
-        stops = self._stops[i]
-        if extension < -stops.bump_clearance_m:
-            return -stops.bump_rate_n_per_m * (extension + stops.bump_clearance_m)
-        if extension > stops.rebound_clearance_m:
-            return -stops.rebound_rate_n_per_m * (extension - stops.rebound_clearance_m)
-        return 0.0
-
-    def _drive_torque(self, i):
-        if i < 2 or self.static:
-            return 0.0
-        half = 0.5 * getattr(self, "t_carrier", 0.0)
-        lsd = getattr(self, "lsd_force", 0.0)
-        return half + lsd if i == SPIN_RL else half - lsd
-
-    def _ride_heights(self, t):
-        """Height of the ride-height hardpoints above the road, per axle (mean L/R), m."""
-        pos, _, rot, _ = self.state[0]
-        heights = [0.0, 0.0]
-        for i, item in enumerate(self.model.corners):
-            lx, ly, lz = self.ride_height_points[i]
-            x = pos[0] + rot[0] * lx + rot[1] * ly + rot[2] * lz
-            y = pos[1] + rot[3] * lx + rot[4] * ly + rot[5] * lz
-            z = pos[2] + rot[6] * lx + rot[7] * ly + rot[8] * lz
-            zr, nx, ny, nz = self.model.road.surface(x, y, t)
-            h = (z - zr) * nz
-            heights[0 if item.corner.axle == "front" else 1] += 0.5 * h
-        return heights
-
-
-__all__ = ["CHANNELS", "ModelRuntime", "channel_names", "CARRIER", "SPIN_RR"]
+__all__ = ["ModelRuntime"]

@@ -31,8 +31,9 @@ from fsae_mbs.drivers.interface import DriverInputs, VehicleState
 from fsae_mbs.errors import AssemblyError, FsaeMbsError, SimulationError
 from fsae_mbs.mbs._exudyn import exu
 from fsae_mbs.mbs.builder import CARRIER, CRANK, build_model
+from fsae_mbs.mbs.channels import CHANNELS, ChannelRecorder
 from fsae_mbs.mbs.powertrain import gear_ratio
-from fsae_mbs.mbs.runtime import CHANNELS, ModelRuntime
+from fsae_mbs.mbs.runtime import ModelRuntime
 from fsae_mbs.mbs.settings import SimulationSettings
 from fsae_mbs.mbs.static import quiet, solve_static
 from fsae_mbs.result import Result, vehicle_hashes
@@ -110,6 +111,7 @@ class Simulation:
         self.statistics: dict = {}
         self.model = None
         self.runtime = None
+        self.recorder = None
         self.notes: list[str] = []
 
     # -- set-up --------------------------------------------------------------------
@@ -216,6 +218,7 @@ class Simulation:
             max_wheel_lift_m=settings.max_wheel_lift_m,
         )
         self.model, self.runtime = model, runtime
+        self.recorder = ChannelRecorder(model)
         self._initial_state(model)
         mbs = model.mbs
         for i, item in enumerate(model.corners):  # the preloads are known now
@@ -277,7 +280,7 @@ class Simulation:
         try:
             runtime.evaluate(t, dt)
             if t >= self._next_output - 1e-9 and t > self._last_recorded:
-                self._rows.append(runtime.channel_values(t))
+                self._rows.append(self.recorder.values(runtime, t))
                 self._last_recorded = t
                 self._next_output += self.settings.output_interval_s
             if t >= self._next_driver - 1e-9:
@@ -293,18 +296,18 @@ class Simulation:
     def _post_step(self, mbs, t: float) -> bool:
         if t <= self._t:  # the call before the first step
             return True
-        self.runtime.advance_distance(t - self._t)
+        self.recorder.advance_distance(self.runtime.state, t - self._t)
         self.runtime.commit(t)
         self._t = t
         self._steps += 1
         return True
 
     def _call_driver(self, t: float) -> None:
-        runtime = self.runtime
+        runtime, recorder = self.runtime, self.recorder
         interval = self.settings.driver_interval_s
         self._next_driver = t + (interval if interval is not None else 0.0)
-        pos, v, a, angles, w = runtime.chassis_motion()
-        yaw = runtime.unwrapped_yaw(angles[2])
+        pos, v, a, angles, w = recorder.chassis_motion(runtime.state)
+        yaw = recorder.unwrapped_yaw(angles[2])
         state = VehicleState(
             time_s=t,
             x_m=pos[0],
@@ -315,7 +318,7 @@ class Simulation:
             yaw_rate_rad_per_s=w[2],
             ax_m_per_s2=a[0],
             ay_m_per_s2=a[1],
-            distance_m=runtime.distance,
+            distance_m=recorder.distance,
             engine_speed_rpm=runtime.spins[CRANK] / RPM,
             gear=runtime.gear,
             inputs=runtime.inputs,
@@ -334,7 +337,7 @@ class Simulation:
         """The channel row of the state at ``t``: the one just recorded, if it is of ``t``."""
         if self._rows and self._last_recorded == t:
             return self._rows[-1]
-        return self.runtime.channel_values(t)
+        return self.recorder.values(self.runtime, t)
 
     def _record_final(self) -> None:
         """The row of the final state (no step follows it to record it)."""
@@ -343,7 +346,7 @@ class Simulation:
         if t > self._last_recorded:
             try:
                 runtime.evaluate(t, self.settings.step_s)
-                self._rows.append(runtime.channel_values(t))
+                self._rows.append(self.recorder.values(runtime, t))
             except FsaeMbsError as error:
                 self._error = error
 

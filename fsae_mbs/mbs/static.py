@@ -33,8 +33,9 @@ import numpy as np
 from fsae_mbs.errors import AssemblyError
 from fsae_mbs.mbs._exudyn import exu
 from fsae_mbs.mbs.builder import Model, build_model
+from fsae_mbs.mbs.channels import CHANNELS, CODES, ChannelRecorder
 from fsae_mbs.mbs.road import FlatRoad, Road
-from fsae_mbs.mbs.runtime import CODES, ModelRuntime
+from fsae_mbs.mbs.runtime import ModelRuntime
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import G
 
@@ -204,9 +205,7 @@ def solve_static(
 
 
 def _report(model: Model, runtime: ModelRuntime, iterations: int, time_s: float):
-    from fsae_mbs.mbs.runtime import CHANNELS
-
-    channels = dict(zip(CHANNELS, runtime.channel_values(time_s), strict=True))
+    channels = dict(zip(CHANNELS, ChannelRecorder(model).values(runtime, time_s), strict=True))
     wheels = {}
     for code in CODES:
         wheels[code] = {
