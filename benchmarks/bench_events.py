@@ -1,6 +1,6 @@
 """Wall time of every FSAE event on the reference car, and old code against new side by side.
 
-Target (issue 5): each event in at most 3x its simulated duration of wall time. The skidpad
+Target: each event in at most 3x its simulated duration of wall time. The skidpad
 counts all the runs of its limit-speed search. Not a test; it prints its figures.
 
     python benchmarks/bench_events.py [--quick] [--events tilt brake ...] [--out DIR]

@@ -1,5 +1,5 @@
-"""Speed of the quasi-static kinematics (issue 2 target: a 61-point bump sweep of one
-corner in at most 20 ms after model construction).
+"""Speed of the quasi-static kinematics (target: a 61-point bump sweep of one corner in
+at most 20 ms after model construction).
 
 Run: ``python benchmarks/bench_kinematics.py [VEHICLE_DIR]``. Prints the median of
 repeated runs; nothing is asserted (this is a measurement, not a test).

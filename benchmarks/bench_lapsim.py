@@ -1,4 +1,4 @@
-"""Speed of the quasi-static lap simulation (issue 6 targets), printed as figures.
+"""Speed of the quasi-static lap simulation against its targets, printed as figures.
 
     python benchmarks/bench_lapsim.py [--against OLD_TREE] [--repeats 7] [--study 40]
 

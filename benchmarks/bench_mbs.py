@@ -1,7 +1,7 @@
 """Speed of the full multibody model: real-time factor, steps/s, Newton iterations, profile.
 
 Run: ``python benchmarks/bench_mbs.py [--repeats 3] [--quick] [--against OLD_TREE]``. Not a
-test; it prints its figures. Manoeuvre (issue 4): the reference car with PAC2002 tyres,
+test; it prints its figures. Manoeuvre: the reference car with PAC2002 tyres,
 10 s at 15 m/s in second gear: 3 s straight, steering ramped to 0.45 rad over 1 s, then a
 steady turn to 10 s, throttle held by a PI speed loop (the driver runs every step). The
 machine is shared: each configuration is run ``--repeats`` times and the best and median reported,

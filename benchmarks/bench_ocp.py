@@ -1,4 +1,4 @@
-"""Benchmark of the minimum-lap-time optimal control (issue 7) on the AMZ FSG track.
+"""Benchmark of the minimum-lap-time optimal control on the AMZ FSG track.
 
 Run: ``python benchmarks/bench_ocp.py [--schemes] [--solvers]``. One core: the script pins
 itself to CPU 0 and sets the BLAS/OpenMP thread counts to 1 before numpy and CasADi load.
@@ -6,7 +6,7 @@ itself to CPU 0 and sets the BLAS/OpenMP thread counts to 1 before numpy and Cas
 Prints: set-up and solve wall times, IPOPT iterations and status, the optimal lap on the
 1 m grid, the quasi-static lap on the centreline and the margin, the same OCP held on the
 centreline (how much of the margin is the racing line), the quasi-static lap on the
-OCP's racing line (issue 15), the freed ride-height and
+OCP's racing line (target: within 2 % of the OCP), the freed ride-height and
 spring-rate offsets with the time gained, a warm-started parameter case, the meta-model
 fit errors and the CasADi-vs-numpy tyre error. ``--schemes`` adds the grid and collocation
 study (trapezoidal 0.5/1/2 m, Radau degree 2 and 3 at 1 m); ``--solvers`` adds SPRAL.
@@ -32,7 +32,8 @@ import numpy as np  # noqa: E402
 REPO = Path(__file__).resolve().parents[1]
 FSG = REPO / "tests" / "data" / "tracks" / "amz_fssim_FSG_centreline.csv"
 VEHICLE_DIR = REPO / "vehicles" / "fsae_reference"
-TIME_LIMIT_S = 20.0  #: issue 7: optimal status in at most 20 s of wall time on one core
+#: Target: the optimal status in at most 20 s of wall time on one core (fit, build, guess, solve).
+TIME_LIMIT_S = 20.0
 
 
 def main() -> int:
@@ -140,7 +141,7 @@ def _centreline_split(vehicle, track, models, quasi_static, baseline):
 
 
 def _racing_line_agreement(vehicle, problem, baseline):
-    """The quasi-static lap on the OCP's racing line (issue 15: within 2 % of the OCP)."""
+    """The quasi-static lap on the OCP's racing line (target: within 2 % of the OCP)."""
     import tempfile
 
     from fsae_mbs.lapsim.lap import simulate_lap

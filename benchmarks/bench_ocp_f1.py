@@ -1,4 +1,4 @@
-"""Benchmark and case study of the Perantoni & Limebeer (2014) F1 car on Catalunya (issue 15).
+"""Benchmark and case study of the Perantoni & Limebeer (2014) F1 car on Catalunya.
 
 Run: ``python benchmarks/bench_ocp_f1.py [--points N] [--no-cases]``. One core (pinned,
 BLAS/OpenMP threads 1). Prints the plain car's solve (set-up and IPOPT wall times,
@@ -24,7 +24,7 @@ from pathlib import Path  # noqa: E402
 REPO = Path(__file__).resolve().parents[1]
 CATALUNYA = REPO / "tests" / "data" / "tracks" / "fastest_lap_catalunya.csv"
 VEHICLE_DIR = REPO / "vehicles" / "f1_limebeer2014"
-TIME_LIMIT_S = 15.0  #: issue 15: Catalunya at 500 points in under 15 s on one core
+TIME_LIMIT_S = 15.0  #: target: Catalunya at 500 points in under 15 s on one core
 CASES = {"A": (), "B": ("ride_height",), "C": ("spring_rate",), "D": ("ride_height", "spring_rate")}
 #: Reported parameter, its SI key, and the factor and sign to the source's units and axes.
 REPORTED = (

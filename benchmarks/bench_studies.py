@@ -1,6 +1,6 @@
 """Speed of the study engine: parallel speed-up and per-case overhead, side by side.
 
-Targets (issue 12): 2 local workers at least 1.8x one worker on a study of at least 8 full
+Targets: 2 local workers at least 1.8x one worker on a study of at least 8 full
 events; per-case overhead (process start, vehicle load, model build, static solve, store)
 under 5 % of a full event's wall time. Runs the same brake-test study (8 cases over the
 front brake balance) with 1 and with 2 workers, then times one model build with its

@@ -1,6 +1,6 @@
 """Tyre speed: 10^6 vectorised evaluations and the 4-wheel scalar path.
 
-Run on demand (not a test): ``python benchmarks/bench_tyre.py``. Budgets from issue 3:
+Run on demand (not a test): ``python benchmarks/bench_tyre.py``. Budgets:
 10^6 (fx, fy, mz) evaluations <= 1 s; all four wheels through the scalar path <= 100 us.
 """
 

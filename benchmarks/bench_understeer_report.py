@@ -1,6 +1,6 @@
 """Wall time of the full understeer report of one set-up on the reference car.
 
-Target (issue 13): under 2 minutes on one core for one set-up (the Ackermann test, the
+Target: under 2 minutes on one core for one set-up (the Ackermann test, the
 step-steer series, the constant-radius test and its camber-free rerun, the figures and
 the HTML, PDF, CSV and JSON). Prints the time of each run and the total, wall and CPU
 (the process's own time, which is what one free core would take). Not a test.

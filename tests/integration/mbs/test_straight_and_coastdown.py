@@ -27,7 +27,7 @@ def test_symmetric_car_drives_straight(reference_vehicle, speed_hold):
     )
     result = Simulation(reference_vehicle, driver, settings).run()
     assert result.final("distance_m") > 100.0
-    # lateral drift below 1 cm over 100 m (issue 4); heading stays put
+    # lateral drift below 1 cm over 100 m; heading stays put
     assert np.max(np.abs(result["chassis_y_m"])) < 0.01
     assert np.max(np.abs(result["chassis_yaw_deg"])) < 0.01
     assert result.final("speed_m_per_s") == pytest.approx(15.0, abs=0.1)
@@ -60,7 +60,7 @@ def test_coast_down_follows_road_load(reference_vehicle):
     times = result["time_s"]
     predicted = solve_ivp(road_load, (0.0, duration), [v0], t_eval=times, rtol=1e-10).y[0]
     speed = result["speed_m_per_s"]
-    # the speed lost follows the prediction within 5 % (issue 4) all the way down
+    # the speed lost follows the prediction within 5 % all the way down
     late = times > 1.0
     loss, expected = v0 - speed[late], v0 - predicted[late]
     np.testing.assert_allclose(loss, expected, rtol=0.05)

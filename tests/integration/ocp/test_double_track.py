@@ -1,4 +1,4 @@
-"""The double-track template: the F1 car of Perantoni & Limebeer (2014) as data (issue 15).
+"""The double-track template: the F1 car of Perantoni & Limebeer (2014) as data.
 
 - The loader returns the FSAE Vehicle for a multibody folder and a DoubleTrackVehicle for
   ``template = "double_track"``, and refuses a folder that lacks a key, naming it.

@@ -33,9 +33,10 @@ def full_model_summary(name: str, vehicle) -> dict:
 
 @pytest.mark.xfail(
     strict=True,
-    reason="open (issue 11 note): after the engine calibration (42 N m peak) and the driveline "
-    "loss moving to the wheel side in the full model, the quasi-static 75 m is 4.949 s "
-    "against the full model's 5.19 s (-4.7 %); the 3 % agreement held before (-1.6 %)",
+    reason="open: the quasi-static acceleration time disagrees with the full model by 4.7 % "
+    "(75 m in 4.949 s against 5.19 s) since the engine calibration (42 N m peak) and the "
+    "driveline loss moving to the wheel side in the full model; the 3 % agreement held "
+    "before (-1.6 %)",
 )
 def test_acceleration_time_agrees_with_the_full_model(reference_vehicle):
     procedure = events.AccelerationEvent()

@@ -1,4 +1,4 @@
-"""The optimal-control and quasi-static layers on one path (issue 15).
+"""The optimal-control and quasi-static layers on one path.
 
 The OCP car held on the centreline (``OcpSettings(centreline=True)``) drives the path of
 the quasi-static lap; with one physics in both (camber with roll and travel and the

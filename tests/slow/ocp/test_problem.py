@@ -1,4 +1,4 @@
-"""Minimum-lap-time optimal control: physics checks and failure reporting (issue 7).
+"""Minimum-lap-time optimal control: physics checks and failure reporting.
 
 - On a circle the optimal-control speed equals the steady-state limit of the same model.
 - Left and right circles give the same lap (the car is symmetric).

@@ -142,7 +142,7 @@ def test_reference_tir_files_parse():
 
 
 def test_parsing_a_tir_file_takes_well_under_5_ms():
-    """Issue 3: parsing a .tir file < 5 ms (best of 20 on this shared machine)."""
+    """Parsing a .tir file takes under 5 ms (best of 20 on this shared machine)."""
     path = OWN_TIR
     best = float("inf")
     for _ in range(20):

@@ -1,6 +1,6 @@
 """Static alignment: camber by upper-ball-joint shims, toe by tie-rod length.
 
-Requirement (issue 2): the set-up's static camber and toe hold at design position to
+Requirement: the set-up's static camber and toe hold at design position to
 0.01 deg; chassis points stay where the table puts them; the spin axis points to +y.
 """
 

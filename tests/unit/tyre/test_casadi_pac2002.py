@@ -22,7 +22,7 @@ from fsae_mbs.tyre.pac2002 import Pac2002Tyre  # noqa: E402
 REPO = Path(__file__).resolve().parents[3]
 REFERENCE_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
 
-RELATIVE_TOLERANCE = 1e-6  # issue 7: the two tyres agree to 1e-6 relative
+RELATIVE_TOLERANCE = 1e-6  # the CasADi and numpy tyres agree to 1e-6 relative
 
 
 def _grid(tyre):

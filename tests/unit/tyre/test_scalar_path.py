@@ -7,7 +7,7 @@ import pytest
 
 from fsae_mbs.tyre import Pac2002Tyre
 
-TOLERANCE = 1e-9  # issue 3: the two paths agree to 1e-9 (relative, floor 1e-9 of FNOMIN)
+TOLERANCE = 1e-9  # scalar and vectorised paths agree to 1e-9 (relative, floor 1e-9 of FNOMIN)
 
 
 def _random_inputs(tyre, n=400, seed=3):
