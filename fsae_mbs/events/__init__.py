@@ -1,5 +1,7 @@
-"""The FSAE tests: one module per event (procedure, run, key figures, plots), their
-registry, the backends they run on, the limit-speed search and the CLI.
+"""The FSAE tests and manoeuvres: one module per event, declaring its procedure, analysis,
+verdict, key figures and plots in ``EVENT`` (:mod:`~fsae_mbs.events.definition`); the one
+runner that runs them (:mod:`~fsae_mbs.events.runner`), their registry (entry points), the
+backends they run on and the limit-speed search.
 
 Cheap to import (names load on first use): the full-vehicle model (Exudyn) loads only
 when an event runs on it. ``run_event(name, vehicle, ...)`` and ``run_all(vehicle, ...)``
@@ -16,6 +18,8 @@ _LAZY = {
     "NAMES": "fsae_mbs.events.registry",
     "run_event": "fsae_mbs.events.registry",
     "run_all": "fsae_mbs.events.registry",
+    "EventDefinition": "fsae_mbs.events.definition",
+    "Input": "fsae_mbs.events.definition",
     "FullModelBackend": "fsae_mbs.events.backend",
     "RunOutput": "fsae_mbs.events.backend",
     "TiltTest": "fsae_mbs.events.tilt",

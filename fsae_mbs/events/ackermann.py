@@ -2,7 +2,7 @@
 tau_s = (l / R) / steering-wheel angle on a large circle driven slowly, where the tyres'
 slip angles vanish and the front steer is kinematic, delta_p = l / R.
 
-Passes when the run completes; its tau_s feeds the step-steer series (see the registry).
+Passes when the run completes; its tau_s feeds the step-steer series (its EVENT's inputs).
 """
 
 from __future__ import annotations
