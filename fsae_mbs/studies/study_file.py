@@ -1,8 +1,10 @@
 """The study file (TOML): vehicle, analysis, objectives, constraints, factors and design.
 
 Everything is checked when the file is read, before any case runs: an unknown key, a
-set-up parameter the car does not have or a level outside a parameter's allowed range
-is one :class:`~fsae_mbs.errors.InputError` naming the file and the key. Paths in the
+set-up parameter the car does not have, a level outside a parameter's allowed range or
+an objective or constraint naming a metric the analysis does not give
+(:mod:`fsae_mbs.studies.metric_names`) is one :class:`~fsae_mbs.errors.InputError`
+naming the file and the key. Paths in the
 file are relative to the file. See ``docs/studies.md`` for the format.
 """
 
@@ -19,6 +21,7 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.studies.analyses import AnalysisSpec, analysis_from_table
+from fsae_mbs.studies.metric_names import check_study_metrics
 
 GOALS = ("minimise", "maximise", "target")
 _GOAL_PREFIX = {"minimise": "min", "maximise": "max", "target": "target"}
@@ -338,6 +341,8 @@ def study_from_dict(data: dict, source: Path) -> Study:
     if not isinstance(texts, list):
         root.fail("constraints", "a list of 'METRIC' or 'METRIC OP NUMBER' strings is required")
     constraints = tuple(_constraint(text, i, source) for i, text in enumerate(texts))
+    analysis = analysis_from_table(root.table("analysis").data, folder, source)
+    check_study_metrics(analysis, objectives, constraints, source)
     run = root.table("run", optional=True)
     run.known("time_limit_s", "retries")
     store = root.table("store", optional=True)
@@ -349,7 +354,7 @@ def study_from_dict(data: dict, source: Path) -> Study:
         vehicle_dir=vehicle_dir,
         base_setup=base.to_dict(),
         road_friction=road,
-        analysis=analysis_from_table(root.table("analysis").data, folder, source),
+        analysis=analysis,
         objectives=objectives,
         constraints=constraints,
         factors=factors,

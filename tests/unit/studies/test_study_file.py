@@ -110,11 +110,20 @@ def test_the_command_counts_the_cases_of_a_good_file(write_study, capsys):
 
 EVENTS_ANALYSIS = ('kind = "lap"\ntrack = "' + str(REPO / "tracks" / "fsae_skidpad.csv")
                    + '"\nstep_m = 1.0')  # fmt: skip
+#: The lap study's objectives and constraint as metrics of a J-turn and a kerb strike.
+EVENTS_METRICS = (
+    ('metric = "lap_time_s"', 'metric = "j-turn.yaw_rate_response_time_s"'),
+    ('metric = "max_lat_acc_g"', 'metric = "kerb-strike.max_side_slip_deg"'),
+    ('"max_lat_acc_g >= 1.0"', '"kerb-strike.min_fz_fl_n > 0"'),
+)
 
 
 def test_an_events_analysis_names_each_event(write_study):
     study = load_study(
-        write_study((EVENTS_ANALYSIS, 'kind = "events"\nevents = ["j-turn", "kerb-strike"]'))
+        write_study(
+            (EVENTS_ANALYSIS, 'kind = "events"\nevents = ["j-turn", "kerb-strike"]'),
+            *EVENTS_METRICS,
+        )
     )
     assert study.analysis.events == ("j-turn", "kerb-strike")
     assert study.analysis.label == "j-turn + kerb-strike"
@@ -123,3 +132,46 @@ def test_an_events_analysis_names_each_event(write_study):
 def test_an_unknown_event_in_the_list_is_refused_by_its_place(write_study):
     path = write_study((EVENTS_ANALYSIS, 'kind = "events"\nevents = ["j-turn", "j-trun"]'))
     _refused(path, "analysis.events[1]", "'j-trun'")
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "key", "words"),
+    [
+        ('metric = "max_lat_acc_g"', 'metric = "max_lat_acc"', "objectives[1].metric",
+         "gives no metric 'max_lat_acc': did you mean 'max_lat_acc_g'?"),
+        ('"max_lat_acc_g >= 1.0"', '"max_lat_g >= 1.0"', "constraints[1]",
+         "gives no metric 'max_lat_g'"),
+        ('metric = "lap_time_s"', 'metric = "sector_tme_s.1"', "objectives[0].metric",
+         "did you mean 'sector_time_s.1'?"),
+    ],
+)  # fmt: skip
+def test_a_metric_the_analysis_does_not_give_is_refused(write_study, old, new, key, words):
+    """Guards the metric check: an objective or constraint naming a metric the analysis
+    does not give passed ``study check``, and ``study run`` stopped only after its first
+    case, leaving study.json and an empty cases/. Now the file is refused as it is read,
+    with the nearest name and every name the lap gives."""
+    error = _refused(write_study((old, new)), key, words)
+    assert "lap_time_s" in str(error) and "sector_time_s.<item>" in str(error)
+
+
+def test_items_and_whole_tables_of_an_analysis_are_metrics(write_study):
+    """A lap's sector times are a table: an item is an objective, the table a constraint."""
+    path = write_study(
+        ('metric = "lap_time_s"', 'metric = "sector_time_s.2"'),
+        ('"max_lat_acc_g >= 1.0"', '"sector_time_s < 30"'),
+    )
+    study = load_study(path)
+    assert study.objectives[0].metric == "sector_time_s.2"
+    assert study.constraints[1].metric == "sector_time_s"
+
+
+def test_study_check_and_run_refuse_an_unknown_metric_before_writing(write_study, tmp_path, capsys):
+    """Exit 2 (bad input) for both, and no study folder written by the run."""
+    from fsae_mbs.cli import main
+
+    path = write_study(('metric = "max_lat_acc_g"', 'metric = "max_lat_acc"'))
+    assert main(["study", "check", str(path)]) == 2
+    assert "did you mean 'max_lat_acc_g'?" in capsys.readouterr().err
+    out = tmp_path / "out"
+    assert main(["study", "run", str(path), "--out", str(out), "--no-progress"]) == 2
+    assert not out.exists()
