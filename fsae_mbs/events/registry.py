@@ -30,14 +30,15 @@ from fsae_mbs.plugins import EVENTS as REGISTERED
 
 @dataclass(frozen=True)
 class EventEntry:
-    """One registered event: its name and the module that declares it."""
+    """One registered event: its name and the module that declares it (the entry point's
+    value; ``module:NAME`` names a declaration other than ``EVENT``)."""
 
     name: str
     module: str
 
     def load(self) -> ModuleType:
         """The event's module (imported on first use)."""
-        return importlib.import_module(self.module)
+        return importlib.import_module(self.module.partition(":")[0])
 
     @property
     def definition(self):
@@ -66,11 +67,12 @@ def _definition(entry: EventEntry):
     """The checked ``EVENT`` of an entry's module (its name is the entry point's)."""
     from fsae_mbs.events.definition import EventDefinition
 
-    declared = getattr(entry.load(), "EVENT", None)
+    attribute = entry.module.partition(":")[2] or "EVENT"
+    declared = getattr(entry.load(), attribute, None)
     if not isinstance(declared, EventDefinition):
         raise InputError(
-            f"entry point {entry.name} = {entry.module!r} names no module declaring EVENT, "
-            "an EventDefinition", key=entry.name,
+            f"entry point {entry.name} = {entry.module!r} names no module declaring "
+            f"{attribute}, an EventDefinition", key=entry.name,
         )  # fmt: skip
     if declared.name != entry.name:
         raise InputError(

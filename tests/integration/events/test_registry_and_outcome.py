@@ -3,6 +3,7 @@ run order, and every entry's module declares the event's parts); an event's Outc
 survives pickling (studies send it between processes) and ``save`` writes the files the
 CLI promises."""
 
+import dataclasses
 import json
 import pickle
 import re
@@ -14,8 +15,9 @@ from support import REFERENCE_CAR
 
 from fsae_mbs import load_vehicle
 from fsae_mbs.cli import build_parser
+from fsae_mbs.errors import InputError
 from fsae_mbs.events import registry
-from fsae_mbs.events.definition import LAST, EventDefinition
+from fsae_mbs.events.definition import LAST, EventDefinition, Input
 from fsae_mbs.result import Outcome, Status
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -61,6 +63,20 @@ def test_every_entry_names_a_module_declaring_the_events_parts():
         assert all(needed.event in earlier for needed in entry.inputs), entry
     # the package's own hold the orders below a plug-in's default one
     assert all(entry.order < LAST for entry in registry.EVENTS)
+
+
+def test_a_bad_declaration_is_refused_naming_the_entry_point():
+    with pytest.raises(InputError, match="names no module declaring EVENT"):
+        _ = registry.EventEntry("autocross", "fsae_mbs.events.analysis").definition
+    with pytest.raises(InputError, match="whose EVENT is 'tilt'"):
+        _ = registry.EventEntry("brake", "fsae_mbs.events.tilt").definition
+    tilt = registry.definition("tilt")
+    with pytest.raises(InputError, match="suite"):
+        dataclasses.replace(tilt, suite="autocross")
+    with pytest.raises(InputError, match="not among its options"):
+        dataclasses.replace(tilt, inputs=(Input("tau_s", "ackermann", "tau_s"),))
+    with pytest.raises(TypeError, match="takes no option"):
+        registry.run_event("tilt", None, tau_s=0.2)
 
 
 def test_an_unknown_event_is_refused_naming_the_known_ones():
