@@ -62,12 +62,14 @@ def run_lap_command(
     setup = load_setup(setup_path) if setup_path else None
     vehicle = load_vehicle(vehicle_dir, setup=setup).on_road(road_friction)
     track = load_track(track_path, step_m=step_m)
-    outcome = run_lap(vehicle, track)
-    report = outcome.to_json()
-    if vary and outcome.passed:
+    study = None
+    if vary:  # checked before any lap runs
         key, values = parse_variation(vary)
         study = variation_study(key, values, vehicle_dir, track_path, setup_path, road_friction,
                                 step_m)  # fmt: skip
+    outcome = run_lap(vehicle, track)
+    report = outcome.to_json()
+    if study is not None and outcome.passed:
         report["variation"] = run_variation(study, workers)
     if plot_dir and outcome.passed:
         files = outcome.save(plot_dir)
@@ -139,7 +141,8 @@ def variation_study(
     Raises
     ------
     InputError
-        Naming ``--vary`` for an unknown parameter or a level outside its range.
+        Naming the option ``--vary`` (not a file) for an unknown parameter or a level
+        outside its range.
     """
     from fsae_mbs.studies.study_file import study_from_dict
 
@@ -158,7 +161,11 @@ def variation_study(
         "factors": [{"key": key, "levels": list(values)}],
         "design": {"type": "full_factorial"},
     }
-    return study_from_dict(data, Path.cwd() / "--vary")
+    try:
+        return study_from_dict(data, Path.cwd() / "--vary")
+    except InputError as error:
+        # the study is built from the option, not read from a file: name the option
+        raise InputError(error.problem, key="--vary") from None
 
 
 def run_variation(study, workers: int | None = None) -> dict:
@@ -231,19 +238,29 @@ def format_report(report: dict) -> str:
     ]
     variation = report.get("variation")
     if variation:
-        lines.append(f"  varying {variation['parameter']}:")
-        base = report["lap_time_s"]
-        for row in variation["runs"]:
-            value = row["value"]
-            shown = f"{value:g}" if isinstance(value, float) else str(value)
-            if "lap_time_s" not in row:
-                lines.append(f"    {shown:>14}  {row['reason']}")
-                continue
-            lines.append(
-                f"    {shown:>14}  {row['lap_time_s']:9.3f} s  ({row['lap_time_s'] - base:+.3f} s)"
-            )
-        if "note" in variation:
-            lines.append(f"  note: {variation['note']}")
+        lines += _variation_lines(variation, report["lap_time_s"])
     for path in report.get("plots", []):
         lines.append(f"  plot: {path}")
     return "\n".join(lines)
+
+
+def _variation_lines(variation: dict, base_lap_time_s: float) -> list[str]:
+    """The ``--vary`` table: one row per value, with column headers and units."""
+    lines = [
+        f"  varying {variation['parameter']} (baseline lap {base_lap_time_s:.3f} s):",
+        f"    {'value':>14}  {'lap time s':>10}  {'change s':>9}  {'max lateral g':>13}",
+    ]
+    for row in variation["runs"]:
+        value = row["value"]
+        shown = f"{value:g}" if isinstance(value, float) else str(value)
+        if "lap_time_s" not in row:
+            lines.append(f"    {shown:>14}  {row['status']}: {row['reason']}")
+            continue
+        change = row["lap_time_s"] - base_lap_time_s
+        lines.append(
+            f"    {shown:>14}  {row['lap_time_s']:10.3f}  {change:+9.3f}  "
+            f"{row['max_lat_acc_g']:13.2f}"
+        )
+    if "note" in variation:
+        lines.append(f"  note: {variation['note']}")
+    return lines

@@ -11,6 +11,7 @@ file are relative to the file. See ``docs/studies.md`` for the format.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
 import re
 from dataclasses import dataclass
@@ -410,7 +411,9 @@ def _factor(table: Table, base) -> Factor:
     known += [f"{axle}.damper_clicks.{f}" for axle in ("front", "rear") for f in CLICK_FIELDS]
     for key in keys:
         if key not in known:
-            table.fail(which, f"unknown set-up parameter '{key}' (known: {', '.join(known)})")
+            nearest = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+            hint = f"did you mean '{nearest[0]}'? " if nearest else ""
+            table.fail(which, f"unknown set-up parameter '{key}' ({hint}known: {', '.join(known)})")
     if table.has("levels") and table.has("range"):
         table.fail("range", "give 'levels' or 'range', not both")
     if table.has("range"):

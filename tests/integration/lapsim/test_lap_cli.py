@@ -122,6 +122,32 @@ def test_bad_options_are_refused(capsys, args, message):
     assert message in capsys.readouterr().err
 
 
+def test_a_bad_vary_key_names_the_option_not_a_file(capsys):
+    """Guards the --vary error: an unknown key was reported as the file '<cwd>/--vary',
+    key 'factors[0].key'; now it names the option, with the nearest parameter."""
+    args = ["lap", str(TRACKS / "fsae_acceleration.csv"), str(VEHICLE)]
+    assert main([*args, "--vary", "front.spring_rate=40000:80000:3"]) == 2
+    error = capsys.readouterr().err
+    assert "error: '--vary': unknown set-up parameter 'front.spring_rate'" in error
+    assert "did you mean 'front.spring_rate_n_per_m'?" in error
+    assert "/--vary" not in error and "factors[0]" not in error
+    assert main([*args, "--vary", "front.spring_rate_n_per_m=1000,60000"]) == 2
+    assert "'--vary': {'front.spring_rate_n_per_m': 1000.0}" in capsys.readouterr().err
+
+
+def test_the_vary_table_has_column_headers(capsys):
+    """Guards the --vary table: its rows had no column headers."""
+    args = ["lap", str(TRACKS / "fsae_skidpad.csv"), str(VEHICLE), "--step", "1.0"]
+    assert main([*args, "--vary", "rear.tyre_pressure_kpa=70,90"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    title = next(i for i, line in enumerate(lines) if "varying rear.tyre_pressure_kpa" in line)
+    assert lines[title + 1].split() == ["value", "lap", "time", "s", "change", "s", "max",
+                                        "lateral", "g"]  # fmt: skip
+    values = [line.split() for line in lines[title + 2 : title + 4]]
+    assert [row[0] for row in values] == ["70", "90"]
+    assert float(values[0][2]) == pytest.approx(0.0, abs=5e-4)  # 70 kPa is the baseline
+
+
 def test_bad_track_file_names_the_row(capsys, tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,1,1\n1,nan,1,1\n2,0,1,1\n")
