@@ -5,9 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+TESTS = REPO / "tests"
 REFERENCE_CAR = REPO / "vehicles" / "fsae_reference"
 #: External reference data (MFeval tyres, tracks) with their licence notices.
-TEST_DATA = REPO / "tests" / "data"
+TEST_DATA = TESTS / "data"
 
 
 def reference_data(*parts: str) -> Path:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+import pytest
 from support import REPO
 
 README = (REPO / "README.md").read_text()
@@ -22,6 +23,7 @@ def test_readme_opens_with_the_two_set_up_commands_and_ci_runs_the_second():
     assert tests in (REPO / ".ci" / "run").read_text()
 
 
+@pytest.mark.slow  # the skidpad on the full multibody model
 def test_python_example_runs(monkeypatch):
     monkeypatch.chdir(REPO)
     namespace: dict = {}

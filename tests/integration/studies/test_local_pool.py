@@ -119,6 +119,7 @@ def _like_a_terminal() -> None:
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
 
+@pytest.mark.slow  # a study of 1 s cases interrupted part way: a minute on a busy machine
 def test_ctrl_c_leaves_a_store_that_resumes(toy_study, tmp_path):
     # 1 s a case: the study is still running when the signal comes, even on a loaded
     # machine (a margin; the CI failure this once seemed to explain was _like_a_terminal's)

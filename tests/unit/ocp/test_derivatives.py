@@ -21,7 +21,8 @@ REPO = Path(__file__).resolve().parents[3]
 @pytest.fixture(scope="module")
 def vehicle_and_models():
     vehicle = load_vehicle(REPO / "vehicles" / "fsae_reference")
-    return vehicle, fit_metamodels(vehicle)
+    # a coarse sample (4 x 4 loads, 3 spring rates): the derivatives are checked, not the fit
+    return vehicle, fit_metamodels(vehicle, loads_per_side=4, stiffnesses=3)
 
 
 def _derivatives(problem, w, lam_f, lam_g):

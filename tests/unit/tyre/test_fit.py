@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from tyre_fixtures import OWN_TIR
 
 from fsae_mbs.cli import main
 from fsae_mbs.errors import InputError
@@ -20,8 +21,6 @@ from fsae_mbs.tyre.fit import (
     load_problem,
     measure,
 )
-
-from .conftest import OWN_TIR
 
 PROBLEM = OWN_TIR.parent / "fit_targets.toml"
 FITTED = ("PCY1", "PDY1", "PDY2", "PDY3", "PEY1", "PKY1", "PKY2", "PHY3", "PVY3")

@@ -1,16 +1,16 @@
-"""Shared fixtures of the tyre tests: the reference data and the package's own tyre."""
+"""Fixtures of the tyre tests (unit and integration): the reference data and the package's
+own tyre. A plugin of tests/conftest.py, so every folder sees them."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-from support import reference_data
+from support import REFERENCE_CAR, reference_data
 
 from fsae_mbs.tyre import Pac2002Tyre
 
-REPO = Path(__file__).resolve().parents[3]
-OWN_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
+OWN_TIR = REFERENCE_CAR / "tyre" / "fsae_r25b_18x6-10.tir"
 
 
 @pytest.fixture(scope="session")
