@@ -76,7 +76,7 @@ def _speed(plt, lap, _):
 
 
 def _gg(plt, lap, gg):
-    figure, axes = plt.subplots(figsize=(6, 6))
+    figure, axes = plt.subplots(figsize=(7.5, 5.5))
     for i, speed in enumerate(gg.metadata["speeds_m_per_s"]):
         ay, ax = gg[f"ay_{i}_m_per_s2"], gg[f"ax_{i}_m_per_s2"]
         axes.plot(ay / G, ax / G, lw=0.8, label=f"envelope {speed / KPH:.0f} km/h")
@@ -87,10 +87,10 @@ def _gg(plt, lap, gg):
         c=lap["speed_m_per_s"] / KPH,
         cmap="viridis",
     )
-    figure.colorbar(points, label="speed (km/h)")
     axes.set_xlabel("lateral acceleration (g, + left)")
     axes.set_ylabel("longitudinal acceleration (g)")
     axes.set_aspect("equal")
+    _speed_bar(figure, axes, points)
     axes.legend(loc="lower left", fontsize=7)
     axes.set_title("g-g diagram")
     figure.tight_layout()
@@ -107,8 +107,8 @@ def _map(plt, lap, _):
         cmap="plasma",
     )
     axes.plot(lap["x_m"][:1], lap["y_m"][:1], "k>", ms=8)
-    figure.colorbar(points, label="speed (km/h)")
     axes.set_aspect("equal")
+    _speed_bar(figure, axes, points)
     axes.set_xlabel("x (m)")
     axes.set_ylabel("y (m)")
     axes.set_title(lap.metadata["track"])
@@ -128,6 +128,15 @@ def _tyres(plt, lap, _):
     top.legend(loc="upper right", ncol=4)
     figure.tight_layout()
     return figure
+
+
+def _speed_bar(figure, axes, points) -> None:
+    """A speed colour bar beside ``axes``, as tall as the axes (an equal-aspect axes is
+    shorter than its figure, and a plain colour bar takes the figure's height)."""
+    from mpl_toolkits.axes_grid1 import make_axes_locatable  # lazy: matplotlib
+
+    bar = make_axes_locatable(axes).append_axes("right", size="4%", pad=0.12)
+    figure.colorbar(points, cax=bar, label="speed (km/h)")
 
 
 def _safe(name: str) -> str:
