@@ -29,7 +29,6 @@ import numpy as np
 from fsae_mbs import load_vehicle
 from fsae_mbs.drivers.interface import DriverInputs
 from fsae_mbs.mbs import Simulation, SimulationSettings, tyre_force
-from fsae_mbs.mbs import channels as channels_module
 from fsae_mbs.mbs import runtime as runtime_module
 from fsae_mbs.mbs import simulation as simulation_module
 
@@ -61,24 +60,29 @@ class StraightThenTurn:
 class Timers:
     """Wall time spent in the Python parts of each step (wraps the methods)."""
 
-    PARTS = {
-        "pre-step total": (simulation_module.Simulation, "_pre_step"),
-        "post-step total": (simulation_module.Simulation, "_post_step"),
-        "  tyres + aero (evaluate)": (runtime_module.ModelRuntime, "evaluate"),
-        "    one tyre contact + PAC2002": (tyre_force.WheelContact, "evaluate"),
-        "    state read (2 bulk calls)": (runtime_module.ModelRuntime, "read_state"),
-        "  controls (brakes, driveline, coil-overs)": (
-            runtime_module.ModelRuntime,
-            "apply_controls",
-        ),
-        "  result rows (channel values)": (channels_module.ChannelRecorder, "values"),
-        "  driver call": (simulation_module.Simulation, "_call_driver"),
-    }
+    @staticmethod
+    def parts() -> dict:
+        """Label -> (class, method) timed (looked up when timing: the ``--worker`` of an
+        old tree imports this file too)."""
+        return {
+            "pre-step total": (simulation_module.Simulation, "_pre_step"),
+            "post-step total": (simulation_module.Simulation, "_post_step"),
+            "  tyres + aero (evaluate)": (runtime_module.ModelRuntime, "evaluate"),
+            "    one tyre contact + PAC2002": (tyre_force.WheelContact, "evaluate"),
+            "    state read (2 bulk calls)": (runtime_module.ModelRuntime, "read_state"),
+            "  controls (brakes, driveline, coil-overs)": (
+                runtime_module.ModelRuntime,
+                "apply_controls",
+            ),
+            "  result rows (channel values)": (simulation_module.ChannelRecorder, "values"),
+            "  driver call": (simulation_module.Simulation, "_call_driver"),
+        }
 
     def __init__(self):
-        self.total = dict.fromkeys(self.PARTS, 0.0)
+        parts = self.parts()
+        self.total = dict.fromkeys(parts, 0.0)
         self._saved = []
-        for label, (cls, name) in self.PARTS.items():
+        for label, (cls, name) in parts.items():
             original = getattr(cls, name)
             self._saved.append((cls, name, original))
             setattr(cls, name, self._wrap(label, original))
