@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.figures import pyplot, save
+from fsae_mbs.report.labels import objective_label, quantity_label
 from fsae_mbs.studies.answers import best_cases
 from fsae_mbs.studies.pareto import pareto_mask
 from fsae_mbs.studies.store import case_columns
@@ -84,11 +85,11 @@ def main_effects_plot(study: Study, table, objective, path: Path) -> Path:
                   label="mean" if any_feasible else "mean of all (none feasible)")  # fmt: skip
         if levels.dtype.kind not in "fi":
             axis.set_xticks(positions, levels)
-        axis.set_xlabel(factor.name)
+        axis.set_xlabel(quantity_label(factor.name))
         axis.grid(alpha=0.3)
-    axes[0][0].set_ylabel(objective.name)
+    axes[0][0].set_ylabel(objective_label(objective))
     axes[0][0].legend(fontsize=8)
-    figure.suptitle(f"{study.name}: main effects on {objective.name}")
+    figure.suptitle(f"{study.name}: main effects on {objective_label(objective)}")
     figure.tight_layout()
     return save(figure, path)
 
@@ -120,10 +121,10 @@ def interaction_plot(study: Study, table, objective, path: Path) -> Path | None:
         if math.isfinite(value):
             colour = "k" if value > middle else "w"  # dark text on the bright (high) cells
             axis.text(i, j, f"{value:.4g}", ha="center", va="center", color=colour, fontsize=8)
-    axis.set_xlabel(first.name)
-    axis.set_ylabel(second.name)
-    figure.colorbar(image, label=objective.name)
-    axis.set_title(f"{objective.name}: {first.name} x {second.name}")
+    axis.set_xlabel(quantity_label(first.name))
+    axis.set_ylabel(quantity_label(second.name))
+    figure.colorbar(image, label=objective_label(objective))
+    axis.set_title(f"mean {objective_label(objective)}")
     figure.tight_layout()
     return save(figure, path)
 
@@ -153,8 +154,8 @@ def pareto_plot(study: Study, table, path: Path) -> Path | None:
                   label="infeasible (constraints)")  # fmt: skip
     axis.plot(x, y, "o", color="0.6", label="feasible cases")
     axis.plot(x[front][order], y[front][order], "-o", color="tab:blue", label="Pareto front")
-    axis.set_xlabel(first.name)
-    axis.set_ylabel(second.name)
+    axis.set_xlabel(objective_label(first))
+    axis.set_ylabel(objective_label(second))
     axis.grid(alpha=0.3)
     axis.legend()
     axis.set_title(f"{study.name}: Pareto front")
@@ -169,7 +170,10 @@ def _finite_mean(values) -> float:
 
 
 def _label(value) -> str:
-    return f"{value:.4g}" if isinstance(value, float | np.floating) else str(value)
+    """A level as a tick label: up to six significant figures, never in e-notation."""
+    if isinstance(value, float | np.floating):
+        return np.format_float_positional(value, precision=6, fractional=False, trim="-")
+    return str(value)
 
 
 def write_plots(study: Study, table, folder) -> list[Path]:
