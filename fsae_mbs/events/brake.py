@@ -148,8 +148,25 @@ def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
         verdict.fail(f"needed {used:.1f} m of a {length:g} m straight")
     if not summary["all_locked"]:
         free = [code for code, t in summary["lock_time_s"].items() if t is None]
-        verdict.fail(f"not every wheel locked ({', '.join(free)} did not)")
+        verdict.fail(f"not every wheel locked ({', '.join(free)} did not){_why(free, run)}")
     return verdict
+
+
+def _why(free: list[str], run: EventRun) -> str:
+    """Why wheels rolled to the stop: their axle's brake torque at full pedal (a FAIL of the
+    test's criterion, not a model error; docs/procedures.md)."""
+    total = run.vehicle.brakes.max_total_torque_nm
+    balance = run.vehicle.setup.brake_balance_front
+    shares = {"front": balance, "rear": 1.0 - balance}
+    rolling = [axle for axle in shares if all(f"{axle[0]}{side}" in free for side in "lr")]
+    if not rolling:
+        return ""
+    gets = " and ".join(f"the {axle} axle gets {shares[axle] * total:.0f} N m" for axle in rolling)
+    return (
+        f": at full pedal {gets} of brake torque (brake_balance_front {balance:.2f} of "
+        f"[brakes] max_total_torque_nm {total:.0f} N m), less than the tyres carry, so those "
+        "wheels rolled to the stop; the test asks all four to lock"
+    )
 
 
 def wheel_and_car_speeds(model, trace):

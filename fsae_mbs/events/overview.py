@@ -43,7 +43,17 @@ def summary_lines(outcomes: dict[str, Outcome]) -> list[str]:
         wall = summary.get("wall_time_s", 0.0)
         rows.append(f"{name:<13}{VERDICT[outcome.status]:<8}{wall:>8.1f}  {figures}")
         notes.append(f"  {name}: {outcome.reason}")
-    return [*rows, "", "reasons:", *notes]
+    failed = any(outcome.status is Status.FAILED for outcome in outcomes.values())
+    return [*rows, "", "reasons:", *notes, *(FAIL_NOTE if failed else ())]
+
+
+#: The footnote of a table with a FAIL: what the verdict means, where the criteria are.
+FAIL_NOTE = (
+    "",
+    "FAIL: the run completed and the car did not meet the test's own criterion (a finding",
+    "about the car, not an error). Each test's criterion: docs/procedures.md; there too why",
+    "the reference car's brake test fails, as its source model's does.",
+)
 
 
 def write_overview(summaries: dict[str, dict], out_dir: Path, lines: list[str]) -> Path:
