@@ -13,7 +13,8 @@ import subprocess
 import pytest
 from support import REPO
 
-#: "issue 7", "issues 4", "Issue #12" (the word and the number spelt apart, so that this
+#: The word, in the singular or plural, then a number, with or without "#", in any case
+#: (the examples of the first test join the word and the number at run time, so that this
 #: file is no citation itself).
 _WORD = "issue"
 CITATION = re.compile(rf"\b{_WORD}s?\s*#?\d+", re.IGNORECASE)
