@@ -105,7 +105,8 @@ class Plant:
         alpha_r = -math.atan2(s.vy - p.cg_to_rear_m * s.r, vx_eff)
         drive = self._drive_force(dt)
         brake_f, brake_r = self._brake_forces(fz_f, fz_r)
-        fx_r = float(np.clip(drive - brake_r, -p.friction * fz_r, p.friction * fz_r))
+        grip_r = p.friction * fz_r
+        fx_r = min(max(drive - brake_r, -grip_r), grip_r)  # np.clip, without its overhead
         fx_f = -brake_f
         fy_f = self._lateral(alpha_f, fz_f, fx_f, 1.0)
         fy_r = self._lateral(alpha_r, p.rear_friction_factor * fz_r, fx_r, p.rear_stiffness_factor)

@@ -81,6 +81,7 @@ def test_event_exit_code_follows_its_status(
     assert main([*args, "--strict"]) == strict_code
 
 
+@pytest.mark.slow  # every event on the plant
 def test_events_exit_1_when_one_event_ends_in_error(on_plant, tmp_path, capsys):
     """Guards ``fsae-mbs events``: the plant's tilt test is an ERROR, the others complete."""
     on_plant(_NoTiltPlant())

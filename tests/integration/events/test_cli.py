@@ -43,6 +43,7 @@ def test_unknown_event_name_is_refused_by_the_parser():
     assert result.returncode == 2 and "neither an event" in result.stderr  # nor a .toml file
 
 
+@pytest.mark.slow  # starts every event script
 def test_event_scripts_offer_quick_and_setup_options():
     for script in ("tilt", "brake", "acceleration", "skidpad", "ackermann", "step_steer"):
         result = subprocess.run(

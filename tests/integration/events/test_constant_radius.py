@@ -61,6 +61,7 @@ def test_k_us_of_the_linear_plant(vehicle, tmp_path):
     assert (tmp_path / "constant_radius.png").stat().st_size > 1000
 
 
+@pytest.mark.slow  # two constant-radius tests
 def test_more_front_cornering_stiffness_gives_less_understeer(vehicle):
     found = {}
     for front_factor in (1.0, 1.25):  # front stiffness x factor, rear unchanged

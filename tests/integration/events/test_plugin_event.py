@@ -18,6 +18,9 @@ from support import REFERENCE_CAR, REPO
 
 PLUGIN = REPO / "tests" / "data" / "plugin_package"
 
+#: The long tier: pip installs a package; its event runs on the full model.
+pytestmark = pytest.mark.slow
+
 
 def _can_build_without_isolation() -> bool:
     """setuptools builds wheels itself from 70.1 on, with the wheel package before."""

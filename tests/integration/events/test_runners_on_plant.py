@@ -171,6 +171,7 @@ def test_step_steer_keeps_only_steps_that_reached_a_steady_state(vehicle):
     assert report.summary["k_us_rad_per_g"] is None
 
 
+@pytest.mark.slow  # every event on the plant
 def test_events_run_all_in_order_and_write_every_summary(vehicle, tmp_path):
     messages = []
     reports = run_all(vehicle, quick=True, backend=_NoTiltPlant(), progress=messages.append,

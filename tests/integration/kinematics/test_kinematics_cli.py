@@ -71,6 +71,7 @@ def test_bump_sweep_json_with_negative_range(capsys):
         assert len(data["front"][key]) == 61, key
 
 
+@pytest.mark.slow  # a sweep and its plots
 def test_roll_sweep_csv_and_plot(capsys, tmp_path):
     table, figure = tmp_path / "roll.csv", tmp_path / "roll.png"
     code, _, _ = _run(capsys, "--sweep", "roll", "--roll-deg=-3:3:7", "--csv", str(table),
@@ -82,6 +83,7 @@ def test_roll_sweep_csv_and_plot(capsys, tmp_path):
     assert figure.stat().st_size > 10_000
 
 
+@pytest.mark.slow  # a sweep and its plots
 def test_steer_sweep_table_and_plot(capsys, tmp_path):
     figure = tmp_path / "steer.png"
     code, out, _ = _run(capsys, "--sweep", "steer", "--rack-mm", "-25:25:5", "--plot",

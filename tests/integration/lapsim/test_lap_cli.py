@@ -43,6 +43,7 @@ def test_fsg_lap_command(capsys):
     assert report["max_speed_kph"] > report["mean_speed_kph"] > report["min_speed_kph"] > 0
 
 
+@pytest.mark.slow  # four plots
 def test_readable_table(capsys, tmp_path):
     args = ["lap", str(TRACKS / "fsae_skidpad.csv"), str(VEHICLE), "--plot", str(tmp_path)]
     assert main(args) == 0
@@ -66,6 +67,7 @@ def test_vary_a_set_up_parameter(capsys):
     assert len(set(times)) == 3
 
 
+@pytest.mark.slow  # a study, then a pool of processes
 def test_vary_is_a_one_factor_study(capsys, tmp_path):
     """``--vary`` runs the one-factor study of the lap: a study file of the same factor,
     run by the study engine, gives the same lap time for every level, to the last digit

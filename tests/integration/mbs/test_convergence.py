@@ -38,6 +38,7 @@ def _run(vehicle, step):
     return Simulation(vehicle, driver, settings).run()
 
 
+@pytest.mark.slow  # a run at two step sizes
 def test_halving_the_step_changes_results_little(reference_vehicle):
     step = SimulationSettings().step_s
     coarse, fine = _run(reference_vehicle, step), _run(reference_vehicle, step / 2)

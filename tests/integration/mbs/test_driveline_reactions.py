@@ -74,6 +74,7 @@ def _roll_moment_of_load_transfer(vehicle, steady):
     return moment
 
 
+@pytest.mark.slow  # turns on the full model
 def test_crank_gyroscopic_moment_rolls_a_left_turn_to_the_right(reference_vehicle, speed_hold):
     light = reference_vehicle.powertrain.engine_inertia_kg_m2  # 0.05 kg m^2
     heavy = 10.0 * light

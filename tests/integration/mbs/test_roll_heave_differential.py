@@ -36,6 +36,7 @@ def test_arb_rate_follows_bar_and_lever(reference_vehicle):
     assert arb_coupling_rate(longer, "front") == pytest.approx(base / 1.5**2, rel=1e-6)
 
 
+@pytest.mark.slow  # two turns on the full model
 def test_shorter_arb_lever_reduces_roll(reference_vehicle, speed_hold):
     stiff = reference_vehicle.with_setup(
         reference_vehicle.setup.with_values(
@@ -63,6 +64,7 @@ def test_heave_spring_stiffens_heave_only(reference_vehicle):
     assert abs(parked.wheels["fl"]["wheel_travel_mm"]) < 1e-3
 
 
+@pytest.mark.slow  # turns on the full model
 def test_spool_and_limited_slip_in_a_turn(reference_vehicle, speed_hold):
     lsd = _turn(reference_vehicle, speed_hold, end=3.0).window(2.5, 3.0)
     slip = lsd["spin_rr_rad_per_s"] - lsd["spin_rl_rad_per_s"]

@@ -22,6 +22,9 @@ from fsae_mbs.mbs import Simulation, SimulationSettings
 SPEED = 12.0
 STEER_RAD = 0.45
 
+#: The long tier: steady turns on the full model at four steering stiffnesses.
+pytestmark = pytest.mark.slow
+
 
 def with_stiffness(vehicle, stiffness):
     steering = dataclasses.replace(vehicle.steering, torsional_stiffness_nm_per_rad=stiffness)

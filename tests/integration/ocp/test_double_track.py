@@ -91,6 +91,7 @@ def plain(f1):
     return car_from_double_track(f1)
 
 
+@pytest.mark.slow  # an IPOPT solve
 def test_f1_circle_speed_equals_steady_state_limit(plain):
     from fsae_mbs.ocp.problem import MinimumLapTimeProblem
     from fsae_mbs.ocp.settings import OcpSettings

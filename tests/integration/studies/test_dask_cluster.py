@@ -12,6 +12,9 @@ from fsae_mbs.studies.runner import run_study  # noqa: E402
 from fsae_mbs.studies.store import StudyReader  # noqa: E402
 from fsae_mbs.studies.study_file import load_study  # noqa: E402
 
+#: The long tier: a Dask cluster of two worker processes.
+pytestmark = pytest.mark.slow
+
 TRACK = REPO / "tracks" / "fsae_skidpad.csv"
 STUDY = f"""schema_version = 1
 name = "lap_on_dask"

@@ -72,6 +72,7 @@ def test_a_resumed_study_runs_nothing_again(toy_study, tmp_path):
     assert len(pd.read_parquet(tmp_path / "out" / "cases")) == 6, "the folder is one dataset"
 
 
+@pytest.mark.slow  # a study on processes
 def test_the_best_setup_file_loads_and_holds_the_best_case(toy_study, tmp_path):
     from fsae_mbs import load_setup
     from fsae_mbs.report.study_report import write_report

@@ -45,6 +45,7 @@ def test_table_output(fsae, capsys):
     assert "fy_n" in text and "FITTYP 6" in text
 
 
+@pytest.mark.slow  # five plots
 def test_plots_are_written(fsae, tmp_path, capsys):
     assert main(["tyre", str(fsae.source), "--plot", str(tmp_path / "plots")]) == 0
     names = {p.name for p in (tmp_path / "plots").glob("*.png")}

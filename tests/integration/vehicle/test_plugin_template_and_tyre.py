@@ -25,6 +25,9 @@ from fsae_mbs.errors import InputError
 
 PACKAGE = TEST_DATA / "plugin_package"
 
+#: The long tier: pip installs a package; a subprocess loads it.
+pytestmark = pytest.mark.slow
+
 #: Loads the car named on the command line and prints what shows the plug-ins were used.
 PROBE = """
 import json, sys

@@ -99,6 +99,7 @@ def test_understeer_gradient_recovers_a_known_k_us():
     assert result["k_us_rad_per_g"] == pytest.approx(expected)
 
 
+@pytest.mark.slow  # ten skidpad runs on the plant
 def test_skidpad_search_on_the_plant_finds_the_friction_limit():
     from plant import Plant, PlantParameters, simulate  # the tests' bicycle plant
 

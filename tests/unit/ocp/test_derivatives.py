@@ -41,7 +41,10 @@ def test_assembled_equals_casadi_derivatives(vehicle_and_models, scheme):
     )
     results = []
     for mode in ("assembled", "casadi"):
-        settings = OcpSettings(step_m=3.0, scheme=scheme, radau_degree=2, derivatives=mode)
+        # in CasADi's virtual machine: the compiled functions give its numbers (test_compiled)
+        settings = OcpSettings(
+            step_m=3.0, scheme=scheme, radau_degree=2, derivatives=mode, compile_to_c=False
+        )
         problem = MinimumLapTimeProblem(
             car_from_vehicle(vehicle, metamodels=models), track, settings
         )
