@@ -35,6 +35,7 @@ giving the root table a ``reference`` function: it receives the text and returns
 
 from __future__ import annotations
 
+import difflib
 import math
 import tomllib
 from collections.abc import Callable, Iterable, Mapping
@@ -60,6 +61,12 @@ def read_toml(path: str | Path) -> dict:
 
 def _is_number(value) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def did_you_mean(word: str, choices: Iterable[str]) -> str:
+    """``"; did you mean 'x'?"`` for the choice nearest ``word`` (difflib), else ""."""
+    nearest = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
+    return f"; did you mean '{nearest[0]}'?" if nearest else ""
 
 
 class Table:
@@ -141,7 +148,8 @@ class Table:
         """Refuse keys not in ``keys`` (catches typos and wrong units in key names)."""
         for key in self.data:
             if key not in keys:
-                self.fail(key, f"unknown key (expected one of: {', '.join(keys)})")
+                hint = did_you_mean(key, keys)
+                self.fail(key, f"unknown key{hint} (expected one of: {', '.join(keys)})")
 
     def table(self, key: str, optional: bool = False) -> Table:
         """The sub-table ``key``; with ``optional``, an empty one where it is absent."""
@@ -237,7 +245,8 @@ class Table:
             self.fail(key, f"{value!r} is not a string")
         choices = tuple(choices)
         if choices and value not in choices:
-            self.fail(key, f"'{value}' is not one of {', '.join(choices)}")
+            hint = did_you_mean(value, choices)
+            self.fail(key, f"'{value}' is not one of {', '.join(choices)}{hint}")
         return value
 
     def boolean(self, key: str, default=REQUIRED) -> bool:
@@ -279,4 +288,4 @@ class Table:
             self.fail(key, str(error))
 
 
-__all__ = ["REQUIRED", "Table", "read_toml"]
+__all__ = ["REQUIRED", "Table", "did_you_mean", "read_toml"]

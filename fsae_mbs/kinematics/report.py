@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.figures import pyplot
 from fsae_mbs.kinematics.axle import axle_metrics, sweep_roll, sweep_steer_axle
 from fsae_mbs.kinematics.corner import CornerKinematics
 
@@ -251,8 +252,6 @@ PLOTS = {
 
 def plot_sweep(data: dict[str, dict], sweep: str, path: str | Path, title: str) -> None:
     """The usual kinematic curves of a sweep as one figure (matplotlib, Agg)."""
-    from fsae_mbs.figures import pyplot
-
     plt = pyplot()
 
     x_key, keys = PLOTS[sweep]

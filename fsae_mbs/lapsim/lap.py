@@ -26,12 +26,14 @@ import numpy as np
 
 from fsae_mbs.errors import InputError, SimulationError
 from fsae_mbs.lapsim.car import QuasiStaticCar
+from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
 from fsae_mbs.lapsim.envelope import (
     GGVEnvelope,
     axle_lateral_forces,
     build_envelope,
     rear_drive_split,
 )
+from fsae_mbs.lapsim.plots import write_lap_plots
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.track import Track
 from fsae_mbs.units import KPH, RPM, G
@@ -223,9 +225,6 @@ def run_lap(vehicle, track: Track, road_friction: float | None = None, **options
         (:func:`~fsae_mbs.lapsim.channels.gg_boundaries`); plots
         :func:`fsae_mbs.lapsim.plots.write_lap_plots`.
     """
-    from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
-    from fsae_mbs.lapsim.plots import write_lap_plots
-
     vehicle = vehicle.on_road(road_friction)
     envelope = GGVEnvelope.build(QuasiStaticCar.from_vehicle(vehicle, tyre=vehicle.tyre))
     try:

@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs.figures import pyplot, save
+from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
 from fsae_mbs.units import KPH, G
 from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 
@@ -31,14 +33,10 @@ def write_lap_plots(outcome, folder: str | Path) -> list[Path]:
 def plot_lap(result, out_dir: str | Path) -> list[Path]:
     """Write the plots of a :class:`~fsae_mbs.lapsim.lap.LapResult` as PNG files into
     ``out_dir`` (created if needed); returns the files written."""
-    from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
-
     return _write(lap_channels(result), gg_boundaries(result), out_dir)
 
 
 def _write(lap, gg, out_dir) -> list[Path]:
-    from fsae_mbs.figures import pyplot, save
-
     plt = pyplot()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

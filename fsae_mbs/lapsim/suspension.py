@@ -16,6 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsae_mbs.kinematics import axle_corners, roll_stiffness, sweep_roll
+from fsae_mbs.kinematics.axle import ROLL_STEP_RAD
+
 BUMP_RANGE_M = 0.045  #: camber-over-travel curve from -this to +this, m
 ROLL_RANGE_RAD = np.radians(4.0)  #: camber-over-roll curve from -this to +this, rad
 N_SAMPLES = 15
@@ -134,9 +137,6 @@ def axle_summary(vehicle, axle: str) -> AxleSummary:
     vehicle : Vehicle
     axle : {"front", "rear"}
     """
-    from fsae_mbs.kinematics import axle_corners, roll_stiffness, sweep_roll
-    from fsae_mbs.kinematics.axle import ROLL_STEP_RAD
-
     corners = axle_corners(vehicle, axle)
     travel = np.linspace(-BUMP_RANGE_M, BUMP_RANGE_M, N_SAMPLES)
     bump = corners["left"].sweep_bump(np.append(travel, 0.0))  # the last point: design

@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from fsae_mbs._cache import cache_folder
+from fsae_mbs.tyre.pac2002 import Pac2002Tyre
 
 N_LOADS = 33  #: load nodes from 0 to the table's largest load
 INCLINATION_LIMIT_RAD = np.radians(10.0)  #: table spans +- this inclination
@@ -351,8 +352,6 @@ def tyre_fingerprint(tyre) -> tuple | None:
     Every coefficient (road friction is in LMUX/LMUY), the formula version, the use mode,
     the pressure model and the side it is mounted on; None for any other kind of tyre.
     """
-    from fsae_mbs.tyre.pac2002 import Pac2002Tyre
-
     if type(tyre) is not Pac2002Tyre:
         return None
     return (

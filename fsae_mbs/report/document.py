@@ -158,8 +158,8 @@ def text_pages(document: Document, lines_per_page: int = 64) -> list[list[str]]:
 def write_pdf(document: Document, path) -> Path:
     """Write the document as a PDF: text pages (title, notes, tables), then one page per
     figure (the PNG with its numbered caption beneath). Returns the path."""
-    from matplotlib import image as images
-    from matplotlib.backends.backend_pdf import PdfPages
+    from matplotlib import image as images  # lazy: matplotlib
+    from matplotlib.backends.backend_pdf import PdfPages  # lazy: matplotlib
 
     plt = pyplot()
     path = Path(path)

@@ -17,6 +17,8 @@ import numpy as np
 
 from fsae_mbs.figures import pyplot, save
 from fsae_mbs.report.study_report import _STYLE, _html_table, _image
+from fsae_mbs.studies.optimise import OPTIMISE_DIR, load_outcome
+from fsae_mbs.studies.store import StudyReader
 from fsae_mbs.studies.surrogates import LABELS
 
 COLOURS = {"mlp": "tab:blue", "rbf": "tab:orange", "quadratic": "tab:green"}
@@ -108,7 +110,7 @@ def prediction_plot(outcome, table, predictions, path: Path) -> Path:
 
 def scatter_matrix_plot(study, table, names, path: Path) -> Path:
     """Scatter matrix of the sampled cases' factors and kept objectives."""
-    from pandas.plotting import scatter_matrix
+    from pandas.plotting import scatter_matrix  # lazy: pandas
 
     plt = pyplot()
     columns = [f.name for f in study.factors] + list(names)
@@ -183,10 +185,7 @@ def parallel_plot(study, outcome, designs, path: Path) -> Path:
 
 def write_optimise_report(folder) -> Path:
     """``DIR/optimise.html`` (and ``DIR/optimise/plots/``) of an optimised study folder."""
-    import pandas as pd
-
-    from fsae_mbs.studies.optimise import OPTIMISE_DIR, load_outcome
-    from fsae_mbs.studies.store import StudyReader
+    import pandas as pd  # lazy: pandas
 
     folder = Path(folder)
     data = folder / OPTIMISE_DIR

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.events import steady_state_analysis as understeer
+from fsae_mbs.events.registry import run_event
+from fsae_mbs.kinematics import sweep_steer_axle
 from fsae_mbs.units import KPH
 
 #: The report's runs, by key: (event name, which copy of the car: see :func:`car_variants`).
@@ -74,8 +76,6 @@ def run_setup(
 
     ``backend``: the events' backend (None: the full model).
     """
-    from fsae_mbs.events.registry import run_event
-
     progress = progress or (lambda message: None)
     result = SetupRuns(label or vehicle.setup.name, vehicle)
     started = time.perf_counter()
@@ -100,8 +100,6 @@ def rack_only_steer_deg(vehicle, points) -> np.ndarray | None:
     """The front road-wheel angle (mean of both) the rack alone gives at each point's rack
     travel, deg: the kinematics at design ride height. None without rack channels or a
     steered front axle."""
-    from fsae_mbs.kinematics import sweep_steer_axle
-
     rack_mm = understeer.column(points, "rack_mm")
     if rack_mm is None or not getattr(vehicle.front, "steered", False):
         return None

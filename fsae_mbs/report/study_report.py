@@ -18,9 +18,9 @@ import numpy as np
 
 from fsae_mbs.figures import pyplot, save
 from fsae_mbs.report.labels import objective_label, quantity_label
-from fsae_mbs.studies.answers import best_cases
+from fsae_mbs.studies.answers import best_cases, write_best_setups
 from fsae_mbs.studies.pareto import pareto_mask
-from fsae_mbs.studies.store import case_columns
+from fsae_mbs.studies.store import StudyReader, case_columns
 from fsae_mbs.studies.study_file import Study
 
 #: Above this many distinct values a factor is binned for means and heat maps.
@@ -246,7 +246,7 @@ def write_html(study: Study, table, folder, plots: list[Path], setups: list[Path
     ]
     best = best_cases(study, table)
     if best:
-        import pandas as pd
+        import pandas as pd  # lazy: pandas
 
         frame = pd.DataFrame(
             [{"objective": name, **row[columns].to_dict()} for name, row in best.items()]
@@ -270,9 +270,6 @@ def write_html(study: Study, table, folder, plots: list[Path], setups: list[Path
 
 def write_report(folder) -> list[Path]:
     """Best set-up files, plots (``plots/``) and ``summary.html`` of a study folder."""
-    from fsae_mbs.studies.answers import write_best_setups
-    from fsae_mbs.studies.store import StudyReader
-
     folder = Path(folder)
     reader = StudyReader(folder)
     table = reader.table()

@@ -18,7 +18,10 @@ import importlib.util
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fsae_mbs.errors import require_extra
+from fsae_mbs.events.registry import NAMES, run_event
 from fsae_mbs.io.schema import Table
+from fsae_mbs.ocp import OcpSettings, run_ocp
 from fsae_mbs.result import Outcome, Status
 
 KINDS = ("event", "events", "lap", "ocp", "function")
@@ -166,8 +169,6 @@ def _event_name(analysis: Table, key: str, name=None) -> str:
 
 def event_names() -> tuple[str, ...]:
     """The registered events."""
-    from fsae_mbs.events.registry import NAMES
-
     return NAMES
 
 
@@ -188,8 +189,6 @@ def run_analysis(spec: AnalysisSpec, vehicle) -> Outcome:
 
 
 def _event(spec: AnalysisSpec, vehicle) -> Outcome:
-    from fsae_mbs.events.registry import run_event
-
     return run_event(spec.event, vehicle, quick=spec.quick)
 
 
@@ -197,8 +196,6 @@ def _events(spec: AnalysisSpec, vehicle) -> Outcome:
     """The events in turn, as one Outcome: each event's metrics as ``"event.metric"``
     (``"j-turn.tb_factor_s_deg"``), ``passed`` when all passed; the worst status wins
     (an error over a fail over a pass) and the reasons of those not passed are joined."""
-    from fsae_mbs.events.registry import run_event
-
     outcomes = [run_event(name, vehicle, quick=spec.quick) for name in spec.events]
     named = list(zip(spec.events, outcomes, strict=True))
     summary = {f"{name}.{key}": value for name, o in named for key, value in o.metrics.items()}
@@ -209,16 +206,13 @@ def _events(spec: AnalysisSpec, vehicle) -> Outcome:
 
 
 def _lap(spec: AnalysisSpec, vehicle) -> Outcome:
-    from fsae_mbs.lapsim import run_lap
+    from fsae_mbs.lapsim import run_lap  # lazy: scipy
 
     return run_lap(vehicle, _track(spec))
 
 
 def _ocp(spec: AnalysisSpec, vehicle) -> Outcome:
-    from fsae_mbs.errors import require_extra
-
     require_extra("casadi", "ocp")
-    from fsae_mbs.ocp import OcpSettings, run_ocp
 
     settings = OcpSettings(
         step_m=spec.step_m, scheme=spec.scheme, max_iterations=spec.max_iterations
@@ -235,7 +229,7 @@ def _track(spec: AnalysisSpec):
 
 @functools.lru_cache(maxsize=8)
 def _read_track(path: str, step_m, stamp):
-    from fsae_mbs.track import load_track
+    from fsae_mbs.track import load_track  # lazy: scipy
 
     return load_track(path, step_m=step_m)
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from fsae_mbs.studies.designs import study_base
 from fsae_mbs.studies.study_file import Objective, Study, resolve_clicks
 
 _AXLE_ORDER = (
@@ -38,8 +39,6 @@ def best_cases(study: Study, table) -> dict[str, object]:
 
 def case_setup(study: Study, case_row) -> dict:
     """The full set-up (file form) of a stored case."""
-    from fsae_mbs.studies.designs import study_base
-
     values = {}
     for factor in study.factors:
         value = case_row[factor.name]

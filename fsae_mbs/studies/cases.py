@@ -17,8 +17,11 @@ import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fsae_mbs._version import __version__
 from fsae_mbs.result import Status, to_jsonable
-from fsae_mbs.studies.analyses import AnalysisSpec
+from fsae_mbs.studies.analyses import AnalysisSpec, run_analysis
+from fsae_mbs.vehicle import Setup
+from fsae_mbs.vehicle.folder import load_vehicle
 
 #: Vehicle-folder files that are not vehicle data (left out of the case id).
 _NOT_DATA = (".md", ".py", ".pyc", ".txt")
@@ -111,8 +114,6 @@ def vehicle_files_hash(folder: Path) -> str:
 def case_id(files_hash: str, setup: dict, road_friction, analysis: AnalysisSpec) -> str:
     """The id of a case: a hash of the vehicle files, the set-up values, the road, the
     analysis and the package version (the set-up's name does not count)."""
-    from fsae_mbs._version import __version__
-
     values = {k: v for k, v in setup.items() if k != "name"}
     data = {
         "vehicle": files_hash,
@@ -130,10 +131,6 @@ def evaluate(task: CaseTask) -> CaseRecord:
 
     The worker function of every executor (process pool, Dask).
     """
-    from fsae_mbs.studies.analyses import run_analysis
-    from fsae_mbs.vehicle import Setup
-    from fsae_mbs.vehicle.folder import load_vehicle
-
     started = time.perf_counter()
     worker = f"{socket.gethostname()}:{os.getpid()}"
     record = CaseRecord(task.case_id, task.index, task.factors, Status.ERROR.value, worker=worker)

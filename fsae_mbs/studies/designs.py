@@ -13,6 +13,7 @@ from collections.abc import Callable
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.studies.study_file import Factor, Study, check_setup_values
+from fsae_mbs.vehicle import Setup
 
 Case = dict[str, object]
 
@@ -42,7 +43,7 @@ def one_at_a_time(study: Study) -> list[Case]:
 
 def latin_hypercube(study: Study) -> list[Case]:
     """``samples`` points of a Latin hypercube (``scipy.stats.qmc.LatinHypercube``)."""
-    from scipy.stats import qmc
+    from scipy.stats import qmc  # lazy: scipy
 
     sampler = qmc.LatinHypercube(d=len(study.factors), seed=study.design.seed)
     return _scaled(study.factors, sampler.random(study.design.samples))
@@ -50,7 +51,7 @@ def latin_hypercube(study: Study) -> list[Case]:
 
 def sobol(study: Study) -> list[Case]:
     """``samples`` (a power of two) points of a scrambled Sobol sequence."""
-    from scipy.stats import qmc
+    from scipy.stats import qmc  # lazy: scipy
 
     sampler = qmc.Sobol(d=len(study.factors), scramble=True, seed=study.design.seed)
     return _scaled(study.factors, sampler.random(study.design.samples))
@@ -93,8 +94,6 @@ def csv_cases(study: Study) -> list[Case]:
 
 def study_base(study: Study):
     """The study's base set-up as a :class:`~fsae_mbs.vehicle.Setup`."""
-    from fsae_mbs.vehicle import Setup
-
     return Setup.from_dict(study.base_setup, source=study.source)
 
 

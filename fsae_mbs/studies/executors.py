@@ -23,6 +23,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from multiprocessing.connection import wait
 
+from fsae_mbs.errors import require_extra
 from fsae_mbs.studies.cases import CaseRecord, CaseTask, evaluate
 
 #: Modules the fork server imports once, so that each case starts warm: always, and by
@@ -243,8 +244,6 @@ class DaskExecutor:
         time_limit_s=None,
         retries: int = 1,
     ):
-        from fsae_mbs.errors import require_extra
-
         require_extra("distributed", "cluster")
         self.scheduler = scheduler
         self.workers = max(1, int(workers or os.cpu_count() or 1))
@@ -259,8 +258,8 @@ class DaskExecutor:
 
     def map(self, tasks: Iterable[CaseTask]) -> Iterator[CaseRecord]:
         """Run the tasks on the cluster; yields each case's record when it finishes."""
-        import dask
-        from distributed import Client, LocalCluster
+        import dask  # lazy: dask
+        from distributed import Client, LocalCluster  # lazy: distributed
 
         with dask.config.set({"distributed.scheduler.allowed-failures": self.retries}):
             cluster = None
@@ -280,7 +279,7 @@ class DaskExecutor:
                     cluster.close()
 
     def _run(self, client, pending: deque) -> Iterator[CaseRecord]:
-        from distributed import wait as dask_wait
+        from distributed import wait as dask_wait  # lazy: distributed
 
         running: dict = {}  # future -> (task, submitted)
         try:

@@ -25,6 +25,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.events.registry import run_event
+from fsae_mbs.ocp.run import SOLVE_KEYS
+from fsae_mbs.studies.analyses import event_names
+from fsae_mbs.vehicle.folder import load_vehicle
 
 CATALOGUE = Path(__file__).with_name("metric_names.json")
 
@@ -157,12 +161,8 @@ def _is_figure(value) -> bool:
 def record(path: Path = CATALOGUE) -> dict:
     """Run every registered event (quick) and the lap on the reference car, and write the
     catalogue; the optimal control's names from its code (it needs CasADi to run)."""
-    from fsae_mbs.events.registry import run_event
-    from fsae_mbs.lapsim import run_lap
-    from fsae_mbs.ocp.run import SOLVE_KEYS
-    from fsae_mbs.studies.analyses import event_names
-    from fsae_mbs.track import load_track
-    from fsae_mbs.vehicle.folder import load_vehicle
+    from fsae_mbs.lapsim import run_lap  # lazy: scipy
+    from fsae_mbs.track import load_track  # lazy: scipy
 
     repo = Path(__file__).resolve().parents[2]
     car = load_vehicle(repo / "vehicles" / "fsae_reference")

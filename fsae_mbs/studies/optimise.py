@@ -25,7 +25,10 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs.result import json_text
 from fsae_mbs.studies.pareto import pareto_mask
+from fsae_mbs.studies.runner import run_study, study_tasks
+from fsae_mbs.studies.store import StudyReader
 from fsae_mbs.studies.study_file import Design, Study
 from fsae_mbs.studies.surrogates import (
     approximation_errors,
@@ -76,7 +79,7 @@ def scores(study: Study, table, names) -> np.ndarray:
 
 def redundant(study: Study, table, limit: float) -> tuple[np.ndarray, list[str], dict]:
     """Spearman matrix of the objectives, the kept ones and ``{dropped: reason}``."""
-    from scipy.stats import spearmanr
+    from scipy.stats import spearmanr  # lazy: scipy
 
     names = [o.name for o in study.objectives]
     values = table[names].to_numpy(float)
@@ -106,7 +109,7 @@ def sample_sizes(cases: int, folds: int) -> list[int]:
 
 def large_sample(study: Study, samples: int, seed: int) -> np.ndarray:
     """``samples`` Sobol points, snapped to the factors' values (whole clicks)."""
-    from scipy.stats import qmc
+    from scipy.stats import qmc  # lazy: scipy
 
     unit = qmc.Sobol(d=len(study.factors), scramble=True, seed=seed + 1).random(samples)
     for i, factor in enumerate(study.factors):
@@ -133,7 +136,7 @@ def spread_picks(points: np.ndarray, count: int) -> np.ndarray:
 def fit_and_search(study: Study, table, out: Path) -> tuple[OptimiseOutcome, object]:
     """Steps 2-4 on the stored ``table`` (feasible cases); returns the outcome and the
     surrogate's Pareto designs (a DataFrame of factors and predicted objectives)."""
-    import pandas as pd
+    import pandas as pd  # lazy: pandas
 
     spec = study.optimise
     rows = table[table["feasible"].astype(bool)].sort_values("case_index")
@@ -230,9 +233,6 @@ def _finite_or_inf(value: float) -> float:
 def confirm(study: Study, outcome: OptimiseOutcome, designs, out: Path, executor, progress):
     """Step 5: run ``confirm`` designs spread over the surrogate's Pareto set on the full
     model; fills ``outcome.confirmed`` and the count of non-dominated confirmed designs."""
-    from fsae_mbs.studies.runner import run_study, study_tasks
-    from fsae_mbs.studies.store import StudyReader
-
     count = study.optimise.confirm
     if count == 0 or designs.empty:
         return
@@ -269,11 +269,7 @@ def run_optimisation(
     study: Study, out, executor, progress: bool = True, confirm_designs: bool = True
 ) -> OptimiseOutcome:
     """The whole pipeline (module docstring) on ``executor``; resumes a stored sample."""
-    import pandas as pd
-
-    from fsae_mbs.result import json_text
-    from fsae_mbs.studies.runner import run_study
-    from fsae_mbs.studies.store import StudyReader
+    import pandas as pd  # lazy: pandas
 
     out = Path(out)
     run_study(study, out, executor, resume=True, progress=progress)

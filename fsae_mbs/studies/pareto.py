@@ -82,7 +82,7 @@ def _front_of_many(points: np.ndarray) -> np.ndarray:
 def _nondominated(points: np.ndarray) -> np.ndarray:
     """Non-dominated mask of ``points`` (in order of increasing summed score)."""
     try:
-        from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
+        from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting  # lazy: pymoo
     except ImportError:
         return _eliminate(points)
     front = NonDominatedSorting(method="efficient_non_dominated_sort").do(

@@ -126,7 +126,7 @@ def run_study(
 def _bar(total: int, skipped: int, executor, show: bool):
     if not show:
         return None
-    from tqdm import tqdm
+    from tqdm import tqdm  # lazy: tqdm
 
     return tqdm(total=total, initial=skipped, unit="case", desc=executor.label, dynamic_ncols=True)
 

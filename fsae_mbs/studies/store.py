@@ -29,11 +29,12 @@ import time
 import uuid
 from pathlib import Path
 
+from fsae_mbs._version import __version__
 from fsae_mbs.errors import InputError
 from fsae_mbs.result import json_text, to_jsonable
 from fsae_mbs.studies.analyses import AnalysisSpec
 from fsae_mbs.studies.cases import CaseRecord
-from fsae_mbs.studies.study_file import Design, Factor, Objective, OptimiseSpec, Study
+from fsae_mbs.studies.study_file import Design, Factor, Objective, OptimiseSpec, Study, _constraint
 
 CASES = "cases"
 STUDY_JSON = "study.json"
@@ -60,7 +61,7 @@ FIXED_COLUMNS = (
 
 def schema(study: Study):
     """The Arrow schema of a study's rows."""
-    import pyarrow as pa
+    import pyarrow as pa  # lazy: pyarrow
 
     fields = [
         ("case_id", pa.string()),
@@ -97,8 +98,6 @@ def evaluate_record(study: Study, metrics: dict, passed: bool) -> dict:
 
 def row(study: Study, record: CaseRecord, files_hash: str) -> dict:
     """One store row of a case's record."""
-    from fsae_mbs._version import __version__
-
     passed = record.status == "passed"
     has_outcome = record.status in ("passed", "failed")
     derived = evaluate_record(study, record.metrics, passed)
@@ -168,8 +167,8 @@ class StudyStore:
 
     def write(self, record: CaseRecord, files_hash: str) -> Path:
         """Append one case: ``cases/case-<id>.parquet``, written whole then renamed."""
-        import pyarrow as pa
-        import pyarrow.parquet as pq
+        import pyarrow as pa  # lazy: pyarrow
+        import pyarrow.parquet as pq  # lazy: pyarrow
 
         table = pa.Table.from_pylist([row(self.study, record, files_hash)], schema=self._schema)
         path = self.cases_dir / f"case-{record.case_id}.parquet"
@@ -180,7 +179,7 @@ class StudyStore:
 
     def compact(self) -> Path | None:
         """Merge the one-case files into one ``part-<time>.parquet`` (same rows)."""
-        import pyarrow.parquet as pq
+        import pyarrow.parquet as pq  # lazy: pyarrow
 
         singles = sorted(self.cases_dir.glob("case-*.parquet"))
         if len(singles) < 2:
@@ -201,8 +200,8 @@ def _concat(paths):
     """The files' rows as one table. Files written before the study's objectives or
     constraints were edited have other derived columns: a column one file lacks is null
     there (:meth:`StudyReader.table` recomputes them from ``metrics_json``)."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    import pyarrow as pa  # lazy: pyarrow
+    import pyarrow.parquet as pq  # lazy: pyarrow
 
     return pa.concat_tables([pq.read_table(p) for p in paths], promote_options="default")
 
@@ -253,8 +252,6 @@ def study_to_json(study: Study) -> dict:
 
 def study_from_json(data: dict, source: Path) -> Study:
     """The :class:`Study` of a store's ``study.json``."""
-    from fsae_mbs.studies.study_file import _constraint
-
     analysis = dict(data["analysis"])
     analysis.pop("track", None)
     analysis["events"] = tuple(analysis.get("events", ()))
@@ -322,7 +319,7 @@ class StudyReader:
 
     def raw(self):
         """Every stored row as a pandas DataFrame, one per case id (the last written)."""
-        import pandas as pd
+        import pandas as pd  # lazy: pandas
 
         files = sorted((self.folder / CASES).glob("*.parquet"))
         if not files:
@@ -348,7 +345,7 @@ class StudyReader:
 
     def metrics(self):
         """One column per metric of the analysis (from ``metrics_json``), per case."""
-        import pandas as pd
+        import pandas as pd  # lazy: pandas
 
         frame = self.raw()
         data = [json.loads(text) for text in frame["metrics_json"]]

@@ -23,6 +23,8 @@ from fsae_mbs.errors import InputError
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.studies.analyses import AnalysisSpec, analysis_from_table
 from fsae_mbs.studies.metric_names import check_study_metrics
+from fsae_mbs.vehicle.folder import load_setup, load_vehicle
+from fsae_mbs.vehicle.setup import DamperClicks
 
 GOALS = ("minimise", "maximise", "target")
 _GOAL_PREFIX = {"minimise": "min", "maximise": "max", "target": "target"}
@@ -100,8 +102,6 @@ def resolve_clicks(values: dict[str, object], base_setup: dict) -> dict[str, obj
     """Set-up values with the adjuster keys (``front.damper_clicks.bump_low``: a number of
     clicks, rounded) folded into each axle's ``damper_clicks`` text, the other adjusters
     kept from the given ``front.damper_clicks`` or the base set-up (file form)."""
-    from fsae_mbs.vehicle.setup import DamperClicks
-
     adjusters: dict[str, dict[str, int]] = {}
     out = {}
     for key, value in values.items():
@@ -369,8 +369,6 @@ def study_from_dict(data: dict, source: Path) -> Study:
 
 def _vehicle(table: Table, folder: Path):
     """``[vehicle]``: the folder, the base set-up (the file's or the folder's) and the road."""
-    from fsae_mbs.vehicle.folder import load_setup, load_vehicle
-
     table.known("folder", "setup", "road_friction")
     vehicle_dir = _path(table, "folder", folder)
     setup_file = table.string("setup", default=None)

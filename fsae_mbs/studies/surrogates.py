@@ -45,10 +45,10 @@ class MlpSurrogate:
             return self
         self.columns = None
         require_extra("sklearn", "optimise")
-        from sklearn.compose import TransformedTargetRegressor
-        from sklearn.neural_network import MLPRegressor
-        from sklearn.pipeline import make_pipeline
-        from sklearn.preprocessing import StandardScaler
+        from sklearn.compose import TransformedTargetRegressor  # lazy: sklearn
+        from sklearn.neural_network import MLPRegressor  # lazy: sklearn
+        from sklearn.pipeline import make_pipeline  # lazy: sklearn
+        from sklearn.preprocessing import StandardScaler  # lazy: sklearn
 
         network = MLPRegressor(
             hidden_layer_sizes=self.hidden,
@@ -79,7 +79,7 @@ class RbfSurrogate:
         self.smoothing = smoothing
 
     def fit(self, x, y) -> RbfSurrogate:
-        from scipy.interpolate import RBFInterpolator
+        from scipy.interpolate import RBFInterpolator  # lazy: scipy
 
         x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
         self.mean = y.mean(axis=0)

@@ -55,6 +55,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.tir_writer import write_tir
 from fsae_mbs.tyre.coefficients import SCALING_FACTORS
 from fsae_mbs.tyre.pac2002 import Pac2002Tyre
 
@@ -276,7 +277,7 @@ def least_squares_fit(
     digits : int or None
         Significant digits the fitted values are rounded to (None: not rounded).
     """
-    from scipy.optimize import least_squares
+    from scipy.optimize import least_squares  # lazy: scipy
 
     bounds = dict(bounds or {})
     names = list(start)
@@ -503,8 +504,6 @@ def run(
 
     ``out`` defaults to the problem's ``output``; ``no_fit`` writes the start values.
     """
-    from fsae_mbs.io.tir_writer import write_tir
-
     problem = load_problem(path)
     target = out if out is not None else problem.output
     if target is None:

@@ -10,12 +10,12 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs.figures import pyplot, save
+
 DEG = np.pi / 180.0
 
 
 def _figure():
-    from fsae_mbs.figures import pyplot
-
     plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4), layout="constrained")
@@ -24,8 +24,6 @@ def _figure():
 
 
 def _save(fig, folder: Path, name: str) -> Path:
-    from fsae_mbs.figures import save
-
     return save(fig, folder / name)
 
 

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import math
 
+from fsae_mbs.errors import InputError
+
 _EPS = 1e-6
 _INF = math.inf
 _HALF_PI = 0.5 * math.pi
@@ -312,8 +314,6 @@ def _build_forces(c: dict, mf61: bool, pressure: float, mirrored: bool):
 
 
 def _reject(*values: float) -> None:
-    from fsae_mbs.errors import InputError
-
     names = ("fz", "kappa", "alpha", "gamma", "vx")
     for name, value in zip(names, values, strict=True):
         if value != value:

@@ -189,7 +189,7 @@ class SimplePacejkaTyre:
 
     def casadi_forces(self, fz, kappa, alpha):
         """:meth:`forces` as CasADi expressions (imports CasADi)."""
-        from fsae_mbs.tyre.casadi_pac2002 import CASADI
+        from fsae_mbs.tyre.casadi_pac2002 import CASADI  # lazy: casadi
 
         return self.forces(fz, kappa, alpha, CASADI)
 
