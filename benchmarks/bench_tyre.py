@@ -1,7 +1,8 @@
-"""Tyre speed: 10^6 vectorised evaluations and the 4-wheel scalar path.
+"""Tyre speed: reading a .tir file, 10^6 vectorised evaluations and the 4-wheel scalar path.
 
-Run on demand (not a test): ``python benchmarks/bench_tyre.py``. Budgets:
-10^6 (fx, fy, mz) evaluations <= 1 s; all four wheels through the scalar path <= 100 us.
+Run on demand (not a test): ``python benchmarks/bench_tyre.py``. Budgets: the .tir file
+read (TeimOrbit parse) in under 5 ms; 10^6 (fx, fy, mz) evaluations <= 1 s; all four
+wheels through the scalar path <= 100 us.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs.io.teimorbit import read_teimorbit
 from fsae_mbs.tyre import Pac2002Tyre
 from fsae_mbs.tyre.transient import advance_slip_state
 
@@ -63,7 +65,18 @@ def transient_four_wheels(calls: int = 20_000) -> float:
     return (time.perf_counter() - start) / calls
 
 
+def read_tir_file(repeats: int = 20) -> float:
+    """The shortest of ``repeats`` reads of the .tir file, s."""
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        read_teimorbit(TIR)
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
 def main() -> None:
+    print(f"reading the .tir file: {read_tir_file() * 1e3:.2f} ms, best of 20 (budget 5 ms)")
     tyre = Pac2002Tyre.from_tir(TIR)
     times = vectorised(tyre)
     print(

@@ -30,6 +30,14 @@ pytest_plugins = ["tyre_fixtures"]
 SLOW_FOLDERS = (TESTS / "slow", TESTS / "regression")
 
 
+def pytest_ignore_collect(collection_path: Path, config) -> bool | None:
+    """With the default ``-m "not slow"`` the slow folders are not even imported."""
+    default = " ".join(config.option.markexpr.split()) == "not slow"
+    if default and any(collection_path.resolve() == folder for folder in SLOW_FOLDERS):
+        return True
+    return None
+
+
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(items):
     """Mark every test under :data:`SLOW_FOLDERS` ``slow`` (before ``-m`` selects)."""

@@ -1,8 +1,9 @@
-"""TeimOrbit reader: block order, repeated blocks, tables, comments, errors, speed."""
+"""TeimOrbit reader: block order, repeated blocks, tables, comments, errors.
+
+Its speed (a .tir file in well under 5 ms) is measured by benchmarks/bench_tyre.py."""
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -11,10 +12,8 @@ from support import reference_data
 from fsae_mbs.errors import InputError
 from fsae_mbs.io.teimorbit import parse_teimorbit, read_teimorbit
 
-REPO = Path(__file__).resolve().parents[3]
 MF52 = reference_data("tyre", "MFeval_MagicFormula52_Parameters.tir")
 MF61 = reference_data("tyre", "MFeval_FSAE_Defaults_MF61.tir")
-OWN_TIR = REPO / "vehicles" / "fsae_reference" / "tyre" / "fsae_r25b_18x6-10.tir"
 
 SUB_TEXT = """\
 $---------------------------------------------------------------------MDI_HEADER
@@ -139,14 +138,3 @@ def test_reference_tir_files_parse():
     mf61 = read_teimorbit(MF61)
     assert mf61.block("MODEL")["TYRESIDE"] == "Left"
     assert mf61.block("OPERATING_CONDITIONS")["NOMPRES"] == 85000
-
-
-def test_parsing_a_tir_file_takes_well_under_5_ms():
-    """Parsing a .tir file takes under 5 ms (best of 20 on this shared machine)."""
-    path = OWN_TIR
-    best = float("inf")
-    for _ in range(20):
-        start = time.perf_counter()
-        read_teimorbit(path)
-        best = min(best, time.perf_counter() - start)
-    assert best < 5e-3
