@@ -139,7 +139,7 @@ def convergence(vehicle, step):
     print(f"\nconvergence: h = {step * 1e3:g} ms vs {step * 500:g} ms (means over 8-10 s; "
           "histories after 0.2 s)")  # fmt: skip
     for name in ("chassis_ay_m_per_s2", "chassis_roll_deg", "yaw_rate_deg_per_s", "fz_fl_n",
-                 "fz_rr_n", "sideslip_deg", "speed_m_per_s", "steer_fl_deg"):  # fmt: skip
+                 "fz_rr_n", "side_slip_deg", "speed_m_per_s", "steer_fl_deg"):  # fmt: skip
         a = np.mean(coarse.window(8.0, 10.0)[name])
         b = np.mean(fine.window(8.0, 10.0)[name])
         t = fine["time_s"]

@@ -1,8 +1,9 @@
 """Event-level aborts: conditions that end a whole event early, with the reason recorded.
 
 Each abort looks at the :class:`~fsae_mbs.drivers.interface.VehicleState` (whose channels
-the driver extends with ``path_offset_m``, ``path_s_m``, ``side_slip_rad`` and
-``path_heading_error_rad``) and returns a reason, or None. Frame ISO 8855, SI units.
+the driver extends with ``path_offset_m``, ``path_s_m``, ``side_slip_rad``,
+``side_slip_deg`` and ``path_heading_error_rad``) and returns a reason, or None. Frame
+ISO 8855, SI units.
 """
 
 from __future__ import annotations
@@ -58,11 +59,13 @@ class SpinAbort(Abort):
     hold_s: float = 0.05
 
     def conditions(self) -> list[EndCondition]:
+        """Side-slip beyond the limit either way (a group each), held, with the speed."""
+        limit, hold, speed = self.max_side_slip_deg, self.hold_s, self.min_speed_m_per_s
         return [
-            EndCondition(
-                "abs_side_slip_deg", ">", self.max_side_slip_deg, hold_s=self.hold_s, group="spin"
-            ),
-            EndCondition("speed_m_per_s", ">", self.min_speed_m_per_s, group="spin"),
+            EndCondition("side_slip_deg", ">", limit, hold_s=hold, group="spin+"),
+            EndCondition("speed_m_per_s", ">", speed, group="spin+"),
+            EndCondition("side_slip_deg", "<", -limit, hold_s=hold, group="spin-"),
+            EndCondition("speed_m_per_s", ">", speed, group="spin-"),
         ]
 
     def reason(self, state: VehicleState) -> str:

@@ -26,11 +26,6 @@ from fsae_mbs.drivers.path_follower import PathFollower, PathFollowerTuning
 from fsae_mbs.drivers.shifting import ShiftPlan, UpShifter
 from fsae_mbs.drivers.speed_controller import SpeedController, SpeedControllerTuning
 
-#: Signals the driver adds to each state's channels for end conditions and aborts.
-DRIVER_SIGNALS = (
-    "path_s_m", "path_offset_m", "abs_path_offset_m", "path_heading_error_rad",
-    "side_slip_rad", "abs_side_slip_deg", "mini_event_index",
-)  # fmt: skip
 #: What the driver records at each of its steps: the state it saw and the inputs it gave.
 TRACE_KEYS = (
     "time_s", "x_m", "y_m", "yaw_rad", "vx_m_per_s", "vy_m_per_s", "speed_m_per_s",
@@ -176,8 +171,7 @@ class MiniEventDriver:
                 return self._last
             self._start(self._index + 1, state, self._last or state.inputs)
         elif state.time_s - self.log[-1].start_time_s > mini.max_duration_s:
-            why = f"mini-event '{mini.name}' did not end within {mini.max_duration_s:g} s"
-            self._finish(False, why, state)
+            self._finish(False, _timed_out(mini), state)
             return self._last
         self._last = self._evaluate(state)
         self._record(state, self._last)
@@ -279,6 +273,8 @@ class MiniEventDriver:
         )
 
     def _with_driver_signals(self, state: VehicleState) -> VehicleState:
+        """``state`` with the driver's signals (``DRIVER_SIGNALS`` of
+        :mod:`fsae_mbs.drivers.signals`) in front of its channels."""
         projection = self._project(state)
         slip = math.atan2(state.vy_m_per_s, state.vx_m_per_s) if state.speed_m_per_s > 0.1 else 0.0
         heading_error = _wrap(state.yaw_rad - projection.heading_rad)
@@ -288,7 +284,7 @@ class MiniEventDriver:
             "abs_path_offset_m": abs(projection.lateral_offset_m),
             "path_heading_error_rad": heading_error,
             "side_slip_rad": slip,
-            "abs_side_slip_deg": abs(math.degrees(slip)),
+            "side_slip_deg": math.degrees(slip),
             "mini_event_index": float(max(self._index, 0)),
         }
         return _with_channels(state, _Extended(extra, state.channels))
@@ -343,6 +339,15 @@ def _with_channels(state: VehicleState, channels: Mapping) -> VehicleState:
     copy = object.__new__(type(state))
     copy.__dict__.update(state.__dict__, channels=channels)
     return copy
+
+
+def _timed_out(mini: MiniEvent) -> str:
+    """The reason of a mini-event that did not end in time (saying so when it held every
+    control)."""
+    why = f"did not end within {mini.max_duration_s:g} s"
+    if mini.holds_controls:
+        why = f"names no channels, so it held the previous controls; {why}"
+    return f"mini-event '{mini.name}' {why}"
 
 
 def _crawl(mini: MiniEvent) -> bool:

@@ -19,7 +19,14 @@ from fsae_mbs.drivers.path import Path
 from fsae_mbs.errors import InputError
 
 HOLD = Constant(0.0, relative=True)  #: keep the channel where it stands
-ROAD_KINDS = ("flat", "tilt", "kerb")
+#: Each road kind's parameters (the fields of the model's road: ``TiltingPlatform`` and
+#: ``Kerb`` of :mod:`fsae_mbs.mbs.road`).
+ROAD_PARAMETERS = {
+    "flat": (),
+    "tilt": ("rate_rad_per_s", "max_angle_rad", "axis_y_m", "start_time_s", "ramp_s"),
+    "kerb": ("x_start_m", "length_m", "height_m", "y_min_m", "y_max_m", "edge_m"),
+}
+ROAD_KINDS = tuple(ROAD_PARAMETERS)
 
 
 @dataclass(frozen=True)
@@ -62,6 +69,11 @@ class MiniEvent:
         if self.max_duration_s <= 0.0:
             raise InputError("max_duration_s must be positive", key=f"{self.name}.max_duration_s")
 
+    @property
+    def holds_controls(self) -> bool:
+        """True when every channel holds the value in force at the start (none named)."""
+        return all(getattr(self, channel) == HOLD for channel in CHANNELS)
+
     def control(self, channel: str) -> Control:
         """The control of ``channel`` (one of CHANNELS)."""
         return getattr(self, channel)
@@ -93,6 +105,11 @@ class Road:
             )
         if not 0.0 < self.friction_scale <= 2.0:
             raise InputError("friction_scale must be in (0, 2]", key="road.friction_scale")
+        unknown = sorted(set(self.parameters) - set(ROAD_PARAMETERS[self.kind]))
+        if unknown:
+            own = ", ".join(ROAD_PARAMETERS[self.kind]) or "none"
+            raise InputError(f"a {self.kind} road takes no {unknown} (its own: {own})",
+                             key="road.parameters")  # fmt: skip
         object.__setattr__(self, "parameters", FrozenMap(self.parameters))
 
 

@@ -1,16 +1,20 @@
 """Named signals a mini-event can test: driver quantities and any result channel.
 
 Frame: ISO 8855 chassis axes (x forward, y left, z up); SI units, names carry their unit.
+One name per quantity: the side-slip angle (ISO 8855) is ``side_slip_rad`` and
+``side_slip_deg``, signed; the names it had before are in :data:`RENAMED` and refused
+with the new one.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from functools import partial
 
 from fsae_mbs.drivers.interface import VehicleState
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.schema import did_you_mean
 from fsae_mbs.units import KPH, G
 
 #: Quantities derived from the vehicle state (beside every channel of ``state.channels``).
@@ -40,6 +44,35 @@ STATE_QUANTITIES: dict[str, Callable[[VehicleState], float]] = {
 }
 #: Quantities measured from the start of the current mini-event.
 MINI_EVENT_QUANTITIES = ("time_s", "mini_event_distance_m")
+#: Signals the driver adds to each state's channels (:mod:`fsae_mbs.drivers.driver`).
+DRIVER_SIGNALS = (
+    "path_s_m", "path_offset_m", "abs_path_offset_m", "path_heading_error_rad",
+    "side_slip_rad", "side_slip_deg", "mini_event_index",
+)  # fmt: skip
+#: Names of earlier releases -> (the name now, what to know about it).
+RENAMED = {
+    "sideslip_deg": ("side_slip_deg", ""),
+    "abs_side_slip_deg": ("side_slip_deg", "signed: for its size test > v and < -v"),
+}
+
+
+def signal_names(model_channels: Iterable[str] = ()) -> tuple[str, ...]:
+    """Every name a signal may take, each once: the mini-event's, the state's, the
+    driver's, then ``model_channels`` (the model's result channels)."""
+    names = (*MINI_EVENT_QUANTITIES, *STATE_QUANTITIES, *DRIVER_SIGNALS, *model_channels)
+    return tuple(dict.fromkeys(names))
+
+
+def unknown_signal(name: str, known: Iterable[str]) -> str:
+    """Why ``name`` is no signal: its new name (a name of an earlier release), else the
+    nearest of ``known`` (difflib); then every known name, once."""
+    known = tuple(dict.fromkeys(known))
+    if name in RENAMED:
+        new, note = RENAMED[name]
+        hint = f"; did you mean '{new}'? ('{name}' is now '{new}'{', ' + note if note else ''})"
+    else:
+        hint = did_you_mean(name, known, n=2)  # a unit of two: yaw_rate_rad/deg_per_s
+    return f"unknown signal '{name}'{hint} (known: {', '.join(known)})"
 
 
 def signal_value(
@@ -103,5 +136,5 @@ def _channel(name: str, state: VehicleState) -> float:
         return float(state.channels[name])
     except KeyError:
         pass
-    known = ", ".join([*MINI_EVENT_QUANTITIES, *STATE_QUANTITIES, *sorted(state.channels)])
-    raise InputError(f"unknown signal (known: {known})", key=name)
+    known = signal_names(sorted(state.channels))
+    raise InputError(unknown_signal(name, known), key=name)

@@ -63,10 +63,11 @@ def _is_number(value) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-def did_you_mean(word: str, choices: Iterable[str]) -> str:
-    """``"; did you mean 'x'?"`` for the choice nearest ``word`` (difflib), else ""."""
-    nearest = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
-    return f"; did you mean '{nearest[0]}'?" if nearest else ""
+def did_you_mean(word: str, choices: Iterable[str], n: int = 1) -> str:
+    """``"; did you mean 'x'?"`` for the choice nearest ``word`` (difflib; up to ``n``,
+    nearest first: ``'x' or 'y'``), else ""."""
+    nearest = difflib.get_close_matches(word, list(choices), n=n, cutoff=0.6)
+    return f"; did you mean {' or '.join(map(repr, nearest))}?" if nearest else ""
 
 
 class Table:

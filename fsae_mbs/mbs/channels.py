@@ -35,7 +35,7 @@ def channel_names() -> list[str]:
       horizontal speed; ``distance_m``: path length travelled;
     - ``chassis_roll/pitch/yaw_deg``: z-y-x (yaw, pitch, roll) angles of the chassis axes;
       roll positive right side down, pitch positive nose down, yaw positive left
-      (unwrapped); rates in chassis axes; ``sideslip_deg = atan2(vy, vx)``;
+      (unwrapped); rates in chassis axes; ``side_slip_deg = atan2(vy, vx)``;
     - ``ride_height_front/rear_mm``: the ``ride_height`` hardpoints above the road (along
       its normal), mean of left and right;
     - per wheel ``fx, fy, fz, mz``: tyre forces and aligning moment at the contact point
@@ -66,7 +66,7 @@ def channel_names() -> list[str]:
         "chassis_ax_m_per_s2", "chassis_ay_m_per_s2", "chassis_az_m_per_s2",
         "chassis_roll_deg", "chassis_pitch_deg", "chassis_yaw_deg",
         "chassis_roll_rate_deg_per_s", "chassis_pitch_rate_deg_per_s", "yaw_rate_deg_per_s",
-        "sideslip_deg", "distance_m",
+        "side_slip_deg", "distance_m",
         "ride_height_front_mm", "ride_height_rear_mm",
         "downforce_n", "drag_n",
     ]  # fmt: skip

@@ -19,7 +19,7 @@ from fsae_mbs.drivers.open_loop import OpenLoopDriver
 from fsae_mbs.mbs import Simulation, SimulationSettings
 
 CHANNELS = (
-    "chassis_roll_deg", "yaw_rate_deg_per_s", "sideslip_deg", "fz_fl_n", "fz_fr_n",
+    "chassis_roll_deg", "yaw_rate_deg_per_s", "side_slip_deg", "fz_fl_n", "fz_fr_n",
     "fz_rl_n", "fz_rr_n", "fy_fl_n", "fx_rl_n", "speed_m_per_s", "slip_angle_fl_deg",
     "wheel_travel_fl_mm", "spring_force_fr_n",
 )  # fmt: skip

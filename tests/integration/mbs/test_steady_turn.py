@@ -36,7 +36,7 @@ def test_steady_turn_lateral_acceleration_is_v2_over_r(reference_vehicle, speed_
     assert 5.0 < ay < 20.0  # a real turn, left (positive)
     expected = np.mean(v) ** 2 / radius
     # chassis-axis a_y sees the centripetal acceleration through the side-slip angle
-    beta = np.radians(np.mean(steady["sideslip_deg"]))
+    beta = np.radians(np.mean(steady["side_slip_deg"]))
     assert ay == pytest.approx(expected * np.cos(beta), rel=0.01)
     assert np.radians(np.mean(steady["yaw_rate_deg_per_s"])) == pytest.approx(
         np.mean(v) / radius, rel=0.01
