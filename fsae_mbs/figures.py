@@ -11,10 +11,10 @@ def pyplot():
     Every plotting module asks here, so that no command needs a display and importing
     the package never pays for matplotlib.
     """
-    import matplotlib
+    import matplotlib  # lazy: matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: matplotlib
 
     return plt
 

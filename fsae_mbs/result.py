@@ -130,8 +130,9 @@ class Result:
             return path
         if path.suffix != ".csv":
             raise InputError("result files end in .csv or .npz", file=path)
-        import pyarrow as pa  # Arrow's C++ writer: shortest round-trip digits, 8x faster
-        import pyarrow.csv as arrow_csv
+        # Arrow's C++ writer: shortest round-trip digits, 8x faster than the csv module.
+        import pyarrow as pa  # lazy: pyarrow
+        import pyarrow.csv as arrow_csv  # lazy: pyarrow
 
         header = io.StringIO()
         csv.writer(header, lineterminator="\n").writerow(self.channels)

@@ -25,8 +25,13 @@ from typing import Protocol
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.lapsim.car import Drive
+from fsae_mbs.lapsim.suspension import SuspensionSummary
+from fsae_mbs.ocp.aero import load_aero_map
+from fsae_mbs.ocp.metamodel import fit_axle_metamodel
 from fsae_mbs.tyre.axes import inclination_from_camber
 from fsae_mbs.units import G
+from fsae_mbs.vehicle import CORNERS
 
 DRIVE_SMOOTHING_M_PER_S = 0.5  #: width of the smoothing of the drive tables over speed, m/s
 #: Width of the smooth drive/brake switch, N (``sqrt(fx^2 + eps^2)``, ocp/model.py): the
@@ -74,7 +79,7 @@ class Pac2002Forces:
     tyre: object
 
     def forces(self, fz, kappa, alpha, inclination, speed, pressure):
-        from fsae_mbs.tyre.casadi_pac2002 import combined_forces
+        from fsae_mbs.tyre.casadi_pac2002 import combined_forces  # lazy: casadi
 
         return combined_forces(
             self.tyre.coefficients,
@@ -286,8 +291,6 @@ def _horner(coefficients, x):
 def axle_geometry(vehicle, summary=None) -> dict:
     """:class:`AxleGeometry` of both axles from the quasi-static lap's suspension summary
     (:class:`~fsae_mbs.lapsim.suspension.SuspensionSummary`: one physics in both layers)."""
-    from fsae_mbs.lapsim.suspension import SuspensionSummary
-
     summary = summary or SuspensionSummary.from_vehicle(vehicle)
     x_cg = float(vehicle.mass.centre_of_mass_m[0])
     wheelbase = vehicle.front.axle_x_m - vehicle.rear.axle_x_m
@@ -324,8 +327,6 @@ def axle_geometry(vehicle, summary=None) -> dict:
 
 
 def _corners():
-    from fsae_mbs.vehicle import CORNERS
-
     return CORNERS
 
 
@@ -336,8 +337,6 @@ def _drive_tables(vehicle, radius_m: float):
     :data:`DRIVE_SMOOTHING_M_PER_S` makes them smooth enough for a cubic B-spline (no
     ringing at the steps), which IPOPT needs twice differentiable.
     """
-    from fsae_mbs.lapsim.car import Drive
-
     drive = Drive(vehicle.powertrain, radius_m, vehicle.mass.wheel_spin_inertia_kg_m2)
     fine = np.arange(-10.0, 60.0, 0.05)
     speeds = np.arange(0.0, 50.01, 0.5)
@@ -436,8 +435,6 @@ def car_from_vehicle(
         so without it the OCP car corners on grip the quasi-static car has not (FSG
         centreline, 2 m: 3.6 % apart without, 2.5 % with; docs/validation.md).
     """
-    from fsae_mbs.ocp.aero import load_aero_map
-
     vehicle = vehicle.on_road(road_friction)
     tyre = Pac2002Forces(vehicle.tyre)
     road_tyre = vehicle.tyre.with_road_friction(vehicle.road_friction)
@@ -455,6 +452,4 @@ def car_from_vehicle(
 
 def fit_metamodels(vehicle, **options) -> dict:
     """Fit the suspension meta-models of both axles (see :mod:`~fsae_mbs.ocp.metamodel`)."""
-    from fsae_mbs.ocp.metamodel import fit_axle_metamodel
-
     return {axle: fit_axle_metamodel(vehicle, axle, **options) for axle in AXLES}

@@ -18,6 +18,7 @@ Frame ISO 8855 (x forward, y left, z up), origin at the centre of mass; SI.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,11 +62,9 @@ class SimplePacejkaForces:
     tyre: object
 
     def forces(self, fz, kappa, alpha, inclination, speed, pressure):
-        import math
+        import casadi as ca  # lazy: casadi
 
-        import casadi as ca
-
-        from fsae_mbs.tyre.casadi_pac2002 import CASADI
+        from fsae_mbs.tyre.casadi_pac2002 import CASADI  # lazy: casadi
 
         tyre = self.tyre
         peak = tyre.peaks(fz, CASADI)

@@ -141,7 +141,7 @@ class AxleMetaModel:
 
 
 def _default_sampler() -> Sampler:
-    from fsae_mbs.kinematics import axle_ride_height_and_roll
+    from fsae_mbs.kinematics import axle_ride_height_and_roll  # lazy: scipy
 
     return axle_ride_height_and_roll
 

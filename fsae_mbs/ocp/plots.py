@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs.figures import pyplot, save
 from fsae_mbs.ocp.car import CORNER_KEYS
 from fsae_mbs.units import KPH
 
@@ -35,8 +36,6 @@ def write_plots(result, track, out_dir: str | Path, quasi_static=None) -> list[P
     list of Path
         The files written.
     """
-    from fsae_mbs.figures import pyplot, save
-
     plt = pyplot()
 
     folder = Path(out_dir)

@@ -68,6 +68,7 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.ocp.car import CarModel, car_from_vehicle
 from fsae_mbs.ocp.collocation import build_grid
+from fsae_mbs.ocp.double_track import car_from_double_track
 from fsae_mbs.ocp.guess import centreline_guess, guess_speed, interpolated_solution
 from fsae_mbs.ocp.model import PARAMETER_NAMES, PARAMETER_SCALE, STATE_SCALE, build_model
 from fsae_mbs.ocp.result import OcpResult, OcpSolveError, read_solution
@@ -80,6 +81,7 @@ from fsae_mbs.ocp.settings import (
 )
 from fsae_mbs.ocp.steady_state import steady_state_limit
 from fsae_mbs.ocp.transcription import LapTranscription
+from fsae_mbs.vehicle.double_track import DoubleTrackVehicle
 
 #: IPOPT options of every solve: MUMPS's work space 10 % above its own estimate, not
 #: IPOPT's 1000 %, which it allocated and cleared at each factorisation (measured on FSG:
@@ -341,11 +343,8 @@ def as_car_model(vehicle_or_car, **options) -> CarModel:
         if options:
             raise InputError(f"{', '.join(options)}: give them in the CarModel itself")
         return vehicle_or_car
-    from fsae_mbs.vehicle.double_track import DoubleTrackVehicle
 
     if isinstance(vehicle_or_car, DoubleTrackVehicle):
-        from fsae_mbs.ocp.double_track import car_from_double_track
-
         return car_from_double_track(vehicle_or_car, **options)
     return car_from_vehicle(vehicle_or_car, **options)
 

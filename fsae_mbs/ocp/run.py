@@ -11,6 +11,8 @@ from __future__ import annotations
 import functools
 
 from fsae_mbs.errors import require_extra
+from fsae_mbs.ocp.line import write_racing_line
+from fsae_mbs.ocp.plots import write_outcome_plots
 from fsae_mbs.result import Outcome, Status, vehicle_hashes
 
 #: Parameter groups ``--free`` may name (:data:`fsae_mbs.ocp.settings.FREE_GROUPS`).
@@ -63,9 +65,8 @@ def run_ocp(
         the meta-models' fit errors; plots :func:`fsae_mbs.ocp.plots.write_outcome_plots`.
     """
     require_extra("casadi", "ocp")
-    from fsae_mbs.lapsim.lap import simulate_lap
-    from fsae_mbs.ocp.plots import write_outcome_plots
-    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, as_car_model
+    from fsae_mbs.lapsim.lap import simulate_lap  # lazy: scipy
+    from fsae_mbs.ocp.problem import MinimumLapTimeProblem, as_car_model  # lazy: casadi, scipy
 
     problem = MinimumLapTimeProblem(as_car_model(vehicle_or_car, **car_options), track, settings)
     car = problem.car_model
@@ -115,13 +116,12 @@ def run_ocp(
 
 def _line_summary(result, problem, car, line_out) -> dict:
     """Write the racing line; the quasi-static lap on it and its gap to the OCP lap."""
-    from fsae_mbs.ocp.line import write_racing_line
-    from fsae_mbs.track import load_track
+    from fsae_mbs.track import load_track  # lazy: scipy
 
     path = write_racing_line(result, problem.track, line_out)
     out = {"line_out": str(path)}
     if car.vehicle is not None:
-        from fsae_mbs.lapsim.lap import simulate_lap
+        from fsae_mbs.lapsim.lap import simulate_lap  # lazy: scipy
 
         on_line = simulate_lap(car.vehicle, load_track(path)).lap_time_s
         out["quasi_static_on_line_lap_time_s"] = on_line
