@@ -57,20 +57,19 @@ def test_an_origin_inertia_still_loads_and_warns_what_a_mass_change_does(
     car_copy, reference_vehicle
 ):
     """Guards the reading of ``inertia_reference = "origin"`` files (the source's form):
-    the same car as the centre-of-mass numbers, to rounding, and a warning that the mass
+    the same car as the centre-of-mass numbers, and a warning that the mass
     and centre of mass then set the inertia, with the numbers to paste instead."""
     toml = car_copy / "vehicle.toml"
     _edit(toml, 'inertia_reference = "centre_of_mass"', 'inertia_reference = "origin"')
     text = toml.read_text()
-    listed = re.search(r"^inertia_kg_mm2 = (\[.*\])$", text, re.MULTILINE).group(1)
+    listed = re.search(r"^inertia_kg_mm2 = (\[[^]]*\])$", text, re.MULTILINE).group(1)
     _edit(toml, f"inertia_kg_mm2 = {listed}", f"inertia_kg_mm2 = {SOURCE_ORIGIN_INERTIA}")
     with pytest.warns(UserWarning, match="changing either changes") as caught:
         origin = load_vehicle(car_copy)
     assert "vehicle.toml" in str(caught[0].message)
     assert 'inertia_reference = "centre_of_mass"' in str(caught[0].message)
-    np.testing.assert_allclose(
-        origin.mass.inertia_kg_m2, reference_vehicle.mass.inertia_kg_m2, rtol=0, atol=1e-9
-    )
+    # vehicle.toml's tensor is this conversion, to the last bit (every result unchanged)
+    np.testing.assert_array_equal(origin.mass.inertia_kg_m2, reference_vehicle.mass.inertia_kg_m2)
 
 
 def test_sprung_and_unsprung_parts_add_up(reference_vehicle):
@@ -258,7 +257,9 @@ def test_iso_frame_tables_load_to_the_same_car(car_copy):
         path.write_text("\n".join(lines) + "\n")
     _edit(car_copy / "vehicle.toml", 'frame = "adams"', 'frame = "iso"')
     _edit(car_copy / "vehicle.toml", "[1547.5, 0.0, 249.9646]", "[-1547.5, -0.0, 249.9646]")
-    _edit(car_copy / "vehicle.toml", "0.0, -6752.7475]", "-0.0, 6752.7475]")
+    _edit(
+        car_copy / "vehicle.toml", "0.0,\n    -6752.747500001988,", "-0.0,\n    6752.747500001988,"
+    )
     iso, adams = load_vehicle(car_copy), load_vehicle(REFERENCE_CAR)
     np.testing.assert_allclose(iso.mass.centre_of_mass_m, adams.mass.centre_of_mass_m)
     np.testing.assert_allclose(iso.mass.inertia_kg_m2, adams.mass.inertia_kg_m2, atol=1e-9)
