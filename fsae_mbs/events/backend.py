@@ -1,7 +1,9 @@
 """How an event reaches a vehicle model: a backend runs one event with one driver.
 
 A backend is any callable ``backend(vehicle, event, driver, end_time_s,
-output_interval_s=None) -> RunOutput`` (the interval: how often the model records).
+output_interval_s=None) -> RunOutput`` (the interval: how often the model records),
+and may say which result channels its model gives (``channel_names()``; an event file's
+signals are checked against them when it loads).
 The default, :class:`FullModelBackend`, runs the full-vehicle Exudyn model
 (:mod:`fsae_mbs.mbs`, imported only when a run starts); tests pass their own. The driver's
 trace carries the motion (from the :class:`~fsae_mbs.drivers.VehicleState` contract); the
@@ -77,6 +79,14 @@ class FullModelBackend:
 
     def __init__(self, **settings):
         self.settings = {"driver_interval_s": DRIVER_INTERVAL_S, **settings}
+
+    @staticmethod
+    def channel_names() -> tuple[str, ...]:
+        """The model's result channels (:data:`fsae_mbs.mbs.channels.CHANNELS`): the names
+        an event file's signals may take beside the driver's."""
+        from fsae_mbs.mbs.channels import CHANNELS  # lazy: exudyn
+
+        return CHANNELS
 
     def __call__(
         self, vehicle, event: Event, driver: MiniEventDriver, end_time_s: float,

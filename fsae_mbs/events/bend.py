@@ -102,15 +102,16 @@ def normal_loads(model, time_s: np.ndarray):
 
 
 def motion_plot(outcome, folder: Path, file_name: str, title: str, marks=(),
-                loads: bool = False) -> list[Path]:  # fmt: skip
+                loads: bool = False, speed: bool = False) -> list[Path]:  # fmt: skip
     """Steering-wheel angle, pedals, yaw rate, side-slip and lateral acceleration against
-    time (and the normal forces when ``loads``), with the manoeuvre's moments ``marks``
-    (times, s) as vertical lines."""
+    time (the speed above them when ``speed``, the normal forces below when ``loads``),
+    with the manoeuvre's moments ``marks`` (times, s) as vertical lines."""
     trace = outcome.channels.get("driver_trace")
     if trace is None:
         return []
     time_s = trace["time_s"]
-    panels = {
+    panels = {"speed [km/h]": {"": trace["speed_m_per_s"] / KPH}} if speed else {}
+    panels |= {
         "steering wheel [deg]": {"": np.degrees(trace["steering_wheel_rad"])},
         "pedals [-]": {"throttle": trace["throttle"], "brake": trace["brake"]},
         "yaw rate [deg/s]": {"": np.degrees(trace["yaw_rate_rad_per_s"])},

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fsae_mbs.events import registry
 from fsae_mbs.result import Outcome, Status, json_text
 
 #: The verdict column of each status.
@@ -18,8 +19,6 @@ VERDICT = {Status.PASSED: "pass", Status.FAILED: "FAIL", Status.ERROR: "ERROR"}
 def key_figures(name: str, summary: dict) -> str:
     """The event's key figures for the table (a user's event file with the generic
     analysis: its own; "" for an event the registry does not know)."""
-    from fsae_mbs.events import registry
-
     if summary.get("analysis") == "generic":
         from fsae_mbs.events.user_event import key_figures as generic
 
@@ -30,11 +29,13 @@ def key_figures(name: str, summary: dict) -> str:
 
 
 def summary_lines(outcomes: dict[str, Outcome]) -> list[str]:
-    """A title (car, set-up, full or quick procedures), one row per event: name, verdict,
-    wall time, key figures; then the reasons."""
+    """A title (what was run; car, set-up, full or quick procedures), one row per event:
+    name, verdict, wall time, key figures; then the reasons."""
     first = next(iter(outcomes.values())).summary
     variant = "quick variants" if first.get("quick") else "full procedures"
-    title = f"FSAE events: {first.get('vehicle', '?')} / {first.get('setup', '?')}, {variant}"
+    title = (
+        f"{heading(outcomes)}: {first.get('vehicle', '?')} / {first.get('setup', '?')}, {variant}"
+    )
     rows = [title, "", f"{'event':<13}{'result':<8}{'wall s':>8}  key figures", "-" * 96]
     notes = []
     for name, outcome in outcomes.items():
@@ -45,6 +46,20 @@ def summary_lines(outcomes: dict[str, Outcome]) -> list[str]:
         notes.append(f"  {name}: {outcome.reason}")
     failed = any(outcome.status is Status.FAILED for outcome in outcomes.values())
     return [*rows, "", "reasons:", *notes, *(FAIL_NOTE if failed else ())]
+
+
+def heading(outcomes: dict[str, Outcome]) -> str:
+    """What the table shows: one event file's event (its name, file and description), one
+    registered event (its name and title), or "FSAE events"."""
+    if len(outcomes) != 1:
+        return "FSAE events"
+    name, outcome = next(iter(outcomes.items()))
+    summary = outcome.summary
+    if "event_file" in summary:
+        description = summary.get("description")
+        about = f" - {description}" if description else ""
+        return f"{summary.get('event_name', name)} ({Path(summary['event_file']).name}){about}"
+    return f"{name} - {registry.definition(name).title}" if name in registry.NAMES else name
 
 
 #: The footnote of a table with a FAIL: what the verdict means, where the criteria are.

@@ -5,15 +5,18 @@ The file (read by :func:`fsae_mbs.drivers.load_event`) gives the manoeuvre; its
 
 - ``"generic"`` (the default): passed when the event completed; the summary holds the end
   reason, the times and distance, the peaks of speed, accelerations, yaw rate, side-slip
-  and steering, the mini-event log and, from the model, the extreme normal forces; one
-  plot of the main channels against time.
+  and steering, the steady end values (means over the last second of the last mini-event
+  played), the mini-event log and, from the model, the extreme normal forces; one plot of
+  speed and the main channels against time.
 - the name of a registered event of one drive (``"brake"``, ``"j-turn"``, ...): that
   event run with its default procedure (or quick variant) and analysis, the file's event
   played in place of the event's own. Its analysis finds the phases by mini-event name,
   so the file keeps the names of the shipped file it was copied from (``events/*.toml``).
 
-Either way the run goes through the one event runner (:mod:`fsae_mbs.events.runner`):
-the generic analysis is :data:`GENERIC`, with the file's event as its procedure.
+Either way the file is checked whole before anything runs (its signals against the
+model's channels, its analysis against :func:`analyses`), and the run goes through the
+one event runner (:mod:`fsae_mbs.events.runner`): the generic analysis is
+:data:`GENERIC`, with the file's event as its procedure.
 """
 
 from __future__ import annotations
@@ -33,8 +36,13 @@ from fsae_mbs.events.backend import FullModelBackend
 from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.runner import EventRun, Progress, quiet
+from fsae_mbs.io.schema import did_you_mean
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
+
+#: The generic summary's steady end values: means over this long at the end of the last
+#: mini-event played (all of it when shorter), s.
+STEADY_WINDOW_S = 1.0
 
 
 def run_file(
@@ -57,26 +65,50 @@ def run_file(
         is played as written).
     """
     file = Path(file)
-    event = load_event(file, vehicle)
+    backend = backend or FullModelBackend()
+    event = load_event(file, vehicle, model_channels(backend))
+    options = run_options(file)
+    analysis = checked_analysis(options["analysis"], file)
     if road_friction is not None:
         road = dataclasses.replace(event.road, friction_scale=road_friction)
         event = dataclasses.replace(event, road=road)
-    options = run_options(file)
     end_time_s = options["end_time_s"] or sum(m.max_duration_s for m in event.mini_events)
-    analysis = options["analysis"]
     progress(f"{event.name}: from {file.name}, analysis {analysis}")
     if analysis == "generic":
-        return run_generic(event, vehicle, end_time_s, backend, quick)
-    if analysis not in registry.NAMES or not registry.definition(analysis).takes_event_files:
-        # an event of several drives (the skidpad's search) has no file to replace
-        known = ", ".join(n for n in registry.NAMES if registry.definition(n).takes_event_files)
-        raise InputError(f"'{analysis}' is not an analysis (known: generic, {known})",
-                         file=file, key="analysis")  # fmt: skip
-    played = PlayFileEvent(event, backend or FullModelBackend(), end_time_s)
-    outcome = registry.run_event(analysis, vehicle, quick=quick, backend=played,
-                                 progress=progress)  # fmt: skip
-    outcome.summary["event_file"] = str(file)
+        outcome = run_generic(event, vehicle, end_time_s, backend, quick)
+    else:
+        played = PlayFileEvent(event, backend, end_time_s)
+        outcome = registry.run_event(analysis, vehicle, quick=quick, backend=played,
+                                     progress=progress)  # fmt: skip
+    outcome.summary.update(event_file=str(file), event_name=event.name,
+                           description=event.description)  # fmt: skip
     return outcome
+
+
+def model_channels(backend) -> tuple[str, ...]:
+    """The result channels of the model ``backend`` runs: its ``channel_names()``, else
+    the full model's (the event files are written for it; a stand-in gives fewer)."""
+    names = getattr(backend, "channel_names", None)
+    return tuple(names() if names is not None else FullModelBackend.channel_names())
+
+
+def analyses() -> tuple[str, ...]:
+    """Every ``analysis`` an event file may name: ``"generic"`` and each registered event
+    of one drive (a plug-in's too; not the skidpad, whose limit search is several)."""
+    own = (name for name in registry.NAMES if registry.definition(name).takes_event_files)
+    return ("generic", *own)
+
+
+def checked_analysis(name: str, file: Path) -> str:
+    """``name`` when it is one of :func:`analyses`, else the InputError of the file's key
+    ``analysis`` with the nearest name."""
+    known = analyses()
+    if name in known:
+        return name
+    why = "its drives are several: no file replaces them; " if name in registry.NAMES else ""
+    hint = did_you_mean(name, known)
+    raise InputError(f"'{name}' is not an analysis{hint} ({why}known: {', '.join(known)})",
+                     file=file, key="analysis")  # fmt: skip
 
 
 class PlayFileEvent:
@@ -126,8 +158,9 @@ def generic_analysis(run: EventRun) -> dict:
 
 
 def generic_figures(output) -> dict:
-    """End reason and time, distance, peaks of the motion and inputs, the mini-event log
-    and the extreme normal forces (units in the keys)."""
+    """End reason and time, distance, peaks of the motion and inputs, the steady end
+    values (:func:`steady_end`), the mini-event log and the extreme normal forces (units
+    in the keys)."""
     trace = output.trace
     outcome = output.driver.outcome
     peak = lambda key, factor=1.0: float(np.max(np.abs(trace[key])) * factor)  # noqa: E731
@@ -145,6 +178,7 @@ def generic_figures(output) -> dict:
         "max_side_slip_deg": peak("side_slip_rad", 180.0 / np.pi),
         "max_steering_wheel_deg": peak("steering_wheel_rad", 180.0 / np.pi),
         "max_path_offset_m": peak("path_offset_m"),
+        **steady_end(trace, output.driver.log),
         "mini_events": [
             {
                 "name": r.name,
@@ -163,6 +197,32 @@ def generic_figures(output) -> dict:
     return values
 
 
+def steady_end(trace, log) -> dict:
+    """Means over the last :data:`STEADY_WINDOW_S` of the last mini-event played (all of it
+    when shorter) of speed, lateral acceleration, yaw rate, side-slip and steering-wheel
+    angle (:func:`fsae_mbs.events.bend.steady_figures`), with the window they cover:
+    ``steady_from_s``, ``steady_to_s`` and ``steady_over`` in words.
+
+    Parameters
+    ----------
+    trace : mapping of str -> ndarray
+        The driver's trace (SI).
+    log : list of MiniEventRecord
+        The mini-events played, in order.
+    """
+    end_s = float(trace["time_s"][-1])
+    last = log[-1] if log else None
+    start_s = float(trace["time_s"][0]) if last is None else last.start_time_s
+    window_s = min(STEADY_WINDOW_S, end_s - start_s)
+    where = "the run" if last is None else f"mini-event '{last.name}'"
+    return {
+        "steady_over": f"the last {window_s:.2f} s of {where}",
+        "steady_from_s": end_s - window_s,
+        "steady_to_s": end_s,
+        **bend.steady_figures(trace, end_s, window_s),
+    }
+
+
 def key_figures(summary: dict) -> str:
     """A user event's line of a table."""
     return (
@@ -173,11 +233,12 @@ def key_figures(summary: dict) -> str:
 
 
 def write_plots(outcome: Outcome, folder: Path) -> list[Path]:
-    """``event.png``: inputs, yaw rate, side-slip, lateral acceleration (and the normal
-    forces where the model gives them) against time, the mini-event starts marked."""
+    """``event.png``: speed, inputs, yaw rate, side-slip, lateral acceleration (and the
+    normal forces where the model gives them) against time, the mini-event starts marked."""
     log = outcome.summary.get("mini_events") or []
     marks = [record["start_time_s"] for record in log[1:]]
-    return bend.motion_plot(outcome, folder, "event.png", outcome.name, marks, loads=True)
+    return bend.motion_plot(outcome, folder, "event.png", outcome.name, marks, loads=True,
+                            speed=True)  # fmt: skip
 
 
 #: The generic analysis of an event file (named after the file's event when it runs).
