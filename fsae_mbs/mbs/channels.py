@@ -194,12 +194,12 @@ class ChannelRecorder:
         roll, pitch, yaw = angles
         rot = state[0][2]
         speed = math.hypot(v[0], v[1])
-        sideslip = math.atan2(v[1], v[0]) if speed > 0.5 else 0.0
+        side_slip = math.atan2(v[1], v[0]) if speed > 0.5 else 0.0
         ride = self._ride_heights(state, t)
         values = [
             t, pos[0], pos[1], pos[2], v[0], v[1], v[2], speed, a[0], a[1], a[2],
             roll * _DEG, pitch * _DEG, yaw * _DEG,
-            w[0] * _DEG, w[1] * _DEG, w[2] * _DEG, sideslip * _DEG, self.distance,
+            w[0] * _DEG, w[1] * _DEG, w[2] * _DEG, side_slip * _DEG, self.distance,
             ride[0] * 1e3, ride[1] * 1e3, runtime.downforce, runtime.drag,
         ]  # fmt: skip
         cpos = state[0][0]
