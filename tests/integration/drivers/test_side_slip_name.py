@@ -63,7 +63,7 @@ def test_the_driver_adds_the_signals_the_file_check_knows():
 
 def test_the_model_names_its_side_slip_channel_side_slip_deg():
     """Guards the model's channel: it was ``sideslip_deg``."""
-    from fsae_mbs.mbs.channels import CHANNELS
+    from fsae_mbs.mbs.channels import CHANNELS  # lazy: exudyn
 
     assert "side_slip_deg" in CHANNELS and "sideslip_deg" not in CHANNELS
 
@@ -71,7 +71,7 @@ def test_the_model_names_its_side_slip_channel_side_slip_deg():
 def test_each_road_kind_takes_the_fields_of_the_model_road():
     """The event file checks a road's parameters against ROAD_PARAMETERS: they must be
     the fields of the road the model builds (events/backend.py, road_of)."""
-    from fsae_mbs.mbs.road import Kerb, TiltingPlatform
+    from fsae_mbs.mbs.road import Kerb, TiltingPlatform  # lazy: exudyn
 
     for kind, road in (("tilt", TiltingPlatform), ("kerb", Kerb)):
         assert ROAD_PARAMETERS[kind] == tuple(f.name for f in dataclasses.fields(road))

@@ -7,6 +7,7 @@ turn at fixed steer that ends on the yaw rate (mistyped as ``yaw_rate_dps``)."""
 
 import re
 import textwrap
+from types import SimpleNamespace
 
 import pytest
 
@@ -176,8 +177,6 @@ def test_every_mistake_is_refused_at_load_naming_its_toml_path(tmp_path, change,
 def test_an_unknown_signal_during_a_run_lists_the_known_names_once():
     """Guards the message of a signal read by the driver (an event built in Python): the
     state quantities that are also model channels were listed twice."""
-    from types import SimpleNamespace
-
     state = SimpleNamespace(channels={"speed_m_per_s": 10.0, "throttle": 0.2, "fz_fl_n": 700.0})
     with pytest.raises(InputError) as caught:
         signal_value("yaw_rate_dps", state)
