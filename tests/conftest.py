@@ -40,10 +40,13 @@ def pytest_ignore_collect(collection_path: Path, config) -> bool | None:
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(items):
-    """Mark every test under :data:`SLOW_FOLDERS` ``slow`` (before ``-m`` selects)."""
+    """Mark every test under :data:`SLOW_FOLDERS` ``slow`` (before ``-m`` selects), and
+    group it with its file's tests on one xdist worker (their module fixtures are long)."""
     for item in items:
-        if any(item.path.resolve().is_relative_to(folder) for folder in SLOW_FOLDERS):
+        path = item.path.resolve()
+        if any(path.is_relative_to(folder) for folder in SLOW_FOLDERS):
             item.add_marker(pytest.mark.slow)
+            item.add_marker(pytest.mark.xdist_group(path.relative_to(TESTS).as_posix()))
 
 
 @pytest.fixture(scope="session", autouse=True)
