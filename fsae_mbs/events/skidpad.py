@@ -2,8 +2,10 @@
 eight, its first-circle time and the steady figures of circle 1.
 
 A limit-speed search (:mod:`fsae_mbs.events.search`) runs the event at several entry
-speeds; a run is stable when it completes and keeps tracking the line. Passes when a
-stable speed is found and its first circle completed.
+speeds; a run is stable when it completes and keeps tracking the line, and its stability
+margin is how far it stayed from the nearest tracking limit. The limit is the margin's
+zero, to 0.05 km/h; the figures are taken at it, linear in entry speed through the two
+highest stable runs. Passes when a stable speed is found and its first circle completed.
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
 from fsae_mbs.events.runner import EventRun, Verdict
-from fsae_mbs.events.search import SearchRun, limit_speed_search
+from fsae_mbs.events.search import BISECTION, MARGIN, SearchRun, at_limit, limit_speed_search
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.units import KPH, G
 
@@ -69,13 +71,13 @@ class Skidpad:
     # limit-speed search
     search_start_kph: float | None = None  #: None: a friction-circle estimate
     search_step_kph: float = 4.0
-    search_tolerance_kph: float = 0.5
+    search_resolution_kph: float = 0.05  #: the limit to this (docs/procedures.md, Skidpad)
     search_max_runs: int = 12
 
     def quick(self) -> Skidpad:
         return dataclasses.replace(
             self, straight_m=15.0, end_distance_m=15.0 + 2.0 * math.pi * self.radius_m + 10.0,
-            search_step_kph=4.0, search_tolerance_kph=1.5, search_max_runs=7,
+            search_step_kph=4.0, search_max_runs=8,
         )  # fmt: skip
 
     @property
@@ -132,7 +134,7 @@ class Skidpad:
 
 def search_limit(run: EventRun) -> None:
     """The drives of the limit-speed search, one per entry speed; the search is
-    ``run.found`` and its best run's channels the ones kept."""
+    ``run.found`` and its highest stable run's channels the ones kept."""
     procedure, vehicle = run.procedure, run.vehicle
     tuning = run.options["tuning"]
 
@@ -143,13 +145,17 @@ def search_limit(run: EventRun) -> None:
         outcome = output.driver.outcome
         stable = bool(outcome and outcome.completed and not output.error)
         reason = output.error or (outcome.reason if outcome else "no outcome")
-        if stable:
-            stable, reason = _tracking(output, procedure, vehicle, reason)
-        return SearchRun(speed, stable, reason, output)
+        if not stable:  # an abort ended it at a limit: what it would have reached is unknown
+            return SearchRun(speed, stable, reason, output)
+        stable, reason = _tracking(output, procedure, vehicle, reason)
+        margins = stability_margins(output, procedure, event, vehicle)
+        return SearchRun(speed, stable, reason, output, margins)
 
     def report(search_run: SearchRun) -> None:
         verdict = "stable" if search_run.stable else f"unstable ({search_run.reason})"
-        run.progress(f"skidpad: {search_run.speed_m_per_s / KPH:.1f} km/h {verdict}")
+        if search_run.margins:
+            verdict += f", margin {search_run.margin:.3f} ({search_run.criterion})"
+        run.progress(f"skidpad: {search_run.speed_m_per_s / KPH:.2f} km/h {verdict}")
 
     start = (
         procedure.search_start_kph * KPH if procedure.search_start_kph else _grip_guess(procedure)
@@ -158,7 +164,7 @@ def search_limit(run: EventRun) -> None:
         run_at,
         start,
         procedure.search_step_kph * KPH,
-        procedure.search_tolerance_kph * KPH,
+        procedure.search_resolution_kph * KPH,
         procedure.search_max_runs,
         on_run=report,
     )
@@ -171,12 +177,28 @@ HEADLINE_KEYS = ("circle_time_s", "speed_kph", "lat_acc_g", "roll_deg", "max_ste
 
 
 def figures(run: EventRun) -> dict:
-    """The search and the figures of its best run (the headline ones None without one)."""
+    """The search and the figures at its limit (the headline ones None without a stable
+    run): linear in entry speed through the two highest stable runs when the limit lies
+    above the highest (by at most the resolution), else that run's; ``figures_at`` says
+    which. The channels and the plot are the highest stable run's."""
     search = run.found
-    values = {"search": _search_summary(search)}
-    if search.best is None:
+    values = {"search": _search_summary(search, run.procedure)}
+    taken, speeds = at_limit(search, lambda r: _figures(r.result, run.procedure))
+    if taken is None:
         return {**values, **dict.fromkeys(HEADLINE_KEYS)}
-    return {**values, **_figures(search.best.result, run.procedure)}
+    return {**values, **taken, "figures_at": _figures_at(search, speeds)}
+
+
+def _figures_at(search, speeds: tuple[float, ...]) -> str:
+    """How the figures were taken, in words."""
+    limit = search.limit_speed_m_per_s / KPH
+    if len(speeds) == 1:
+        return f"the run at {speeds[0] / KPH:.3f} km/h, the highest stable (limit {limit:.3f} km/h)"
+    low, high = (speed / KPH for speed in speeds)
+    return (
+        f"the limit {limit:.3f} km/h: linear in entry speed through the stable runs at "
+        f"{low:.3f} and {high:.3f} km/h ({limit - high:.3f} km/h beyond the higher)"
+    )
 
 
 def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
@@ -192,17 +214,78 @@ def judge(verdict: Verdict, summary: dict, run: EventRun) -> Verdict:
     return verdict
 
 
-def _search_summary(search) -> dict:
-    lowest = search.lowest_unstable_m_per_s
+def _search_summary(search, procedure: Skidpad) -> dict:
+    def kph(speed):
+        return None if speed is None else speed / KPH
+
+    best = search.best
     return {
-        "limit_speed_kph": None if search.best is None else search.best.speed_m_per_s / KPH,
-        "lowest_unstable_kph": None if lowest is None else lowest / KPH,
-        "runs": [
-            {"entry_speed_kph": r.speed_m_per_s / KPH, "stable": r.stable, "reason": r.reason}
-            for r in search.runs
-        ],
+        "limit_speed_kph": kph(search.limit_speed_m_per_s if best else None),
+        "limit_speed_resolution_kph": kph(search.resolution_m_per_s if best else None),
+        "resolution_target_kph": procedure.search_resolution_kph,
+        "method": _method(search),
+        "highest_stable_kph": kph(best.speed_m_per_s if best else None),
+        "lowest_unstable_kph": kph(search.lowest_unstable_m_per_s),
+        "runs": [_run_row(r, procedure) for r in search.runs],
         "reason": search.reason,
     }
+
+
+def _method(search) -> str:
+    """How the search found its limit, in words."""
+    if search.method == MARGIN:
+        fitted = search.fitted
+        speeds = " and ".join(f"{run.speed_m_per_s / KPH:.3f}" for run in fitted)
+        if not fitted[-1].stable:
+            how = "linear between the highest stable and the lowest unstable run"
+        else:
+            shape = "linear" if len(fitted) == 2 else "parabolic"
+            how = f"{shape} beyond the highest stable runs"
+        return f"zero of the {search.criterion} margin, {how} ({speeds} km/h)"
+    if search.method == BISECTION:
+        return "highest stable run of a bracket no wider than the resolution (bisection)"
+    return search.method
+
+
+def _run_row(run: SearchRun, procedure: Skidpad) -> dict:
+    """One run of the search: its entry speed, verdict, reason, margin and (when it
+    completed) its first circle's time."""
+    circle = None
+    if run.margin is not None:
+        trace = run.result.trace
+        line = procedure.timing_line_x_m
+        circle = analysis.skidpad_circle_time_s(trace["time_s"], trace["x_m"], line)[0]
+    return {
+        "entry_speed_kph": run.speed_m_per_s / KPH,
+        "stable": run.stable,
+        "reason": run.reason,
+        "margin": run.margin,
+        "margin_criterion": run.criterion,
+        "circle_time_s": circle,
+    }
+
+
+def stability_margins(output: RunOutput, procedure: Skidpad, event, vehicle) -> dict:
+    """Each tracking criterion's margin in a completed run: the fraction of its limit left
+    unused by the steering wheel's largest angle against 95 % of lock, its spread over
+    circle 1's steady part against the spread allowed, the largest path offset against
+    the lane's and the largest side-slip against the spin abort's; dimensionless, > 0
+    while the criterion holds, continuous in the speed and the set-up. Wheel lift has
+    none (its criterion is a duration)."""
+    trace = output.trace
+    lock = procedure.max_steering_fraction * math.degrees(vehicle.steering.steering_wheel_limit_rad)
+    offset = next(a.max_offset_m for a in event.aborts if isinstance(a, LeftPathAbort))
+    slip = next(a.max_side_slip_deg for a in event.aborts if isinstance(a, SpinAbort))
+    steady = _first_circle_mask(trace, procedure, 0.4, 0.95)
+    used = {
+        "steering lock": largest_steering_deg(trace, procedure.end_distance_m) / lock,
+        "lane": np.max(np.abs(trace["path_offset_m"])) / offset,
+        "spin": np.degrees(np.max(np.abs(trace["side_slip_rad"]))) / slip,
+    }
+    if np.any(steady):
+        wobble = np.degrees(np.std(trace["steering_wheel_rad"][steady]))
+        used["steering oscillation"] = wobble / procedure.max_steering_std_deg
+    return {criterion: float(1.0 - share) for criterion, share in used.items()}
 
 
 def _tracking(output: RunOutput, procedure: Skidpad, vehicle, reason: str):
@@ -216,12 +299,32 @@ def _tracking(output: RunOutput, procedure: Skidpad, vehicle, reason: str):
         return False, (f"oscillating: steering-wheel std {wobble:.1f} deg over the steady part "
                        f"of circle 1 (limit {limit:g} deg)")  # fmt: skip
     # the steering-lock abort ends a run whose applied steering winds that far; this
-    # catches the driver's last output, which no step applied
+    # catches the driver's last outputs, which no step applied
     lock = math.degrees(vehicle.steering.steering_wheel_limit_rad)
-    steer = float(np.degrees(np.max(np.abs(output.trace["steering_wheel_rad"]))))  # whole run
+    steer = largest_steering_deg(output.trace, procedure.end_distance_m)
     if steer >= procedure.max_steering_fraction * lock:
         return False, f"understeer: steering wheel at {steer:.0f} deg of {lock:.0f} deg lock"
     return True, reason
+
+
+def largest_steering_deg(trace, end_distance_m: float) -> float:
+    """The steering wheel's largest angle in a run, deg: over the driver's outputs, and at
+    the end distance, where the output is carried on at its rate over the last step.
+
+    The outputs are held a driver step each; a run that ends while the steering still
+    winds on (the quick skidpad's, 10 m into circle 2) would otherwise give the angle of
+    the last whole step, which jumps by one step's winding (about 1 deg) whenever the
+    number of steps to the end changes with the speed."""
+    steer = np.degrees(trace["steering_wheel_rad"])
+    distance, time = trace["distance_m"], trace["time_s"]
+    before = int(np.searchsorted(distance, end_distance_m, side="right"))  # samples <= end
+    largest = float(np.max(np.abs(steer[: max(before, 1)])))
+    if 2 <= before < distance.size:  # the run crossed the end distance
+        last, previous = before - 1, before - 2
+        crossed = np.interp(end_distance_m, distance[last : last + 2], time[last : last + 2])
+        rate = (steer[last] - steer[previous]) / (time[last] - time[previous])
+        largest = max(largest, abs(steer[last] + rate * (crossed - time[last])))
+    return largest
 
 
 def _grip_guess(procedure: Skidpad) -> float:
@@ -291,10 +394,11 @@ def key_figures(summary: dict) -> str:
 
 
 def write_plots(outcome: Outcome, folder: Path, procedure: Skidpad) -> list[Path]:
-    """``skidpad.png``: the run at the limit speed against distance, and its track (none
+    """``skidpad.png``: the highest stable run against distance, and its track (none
     without a stable speed)."""
     trace = outcome.channels.get("driver_trace")
-    if trace is None or outcome.summary["search"]["limit_speed_kph"] is None:
+    search = outcome.summary["search"]
+    if trace is None or search["limit_speed_kph"] is None:
         return []
     model = outcome.channels.get("result")
     time_s = trace["time_s"]
@@ -313,12 +417,14 @@ def write_plots(outcome: Outcome, folder: Path, procedure: Skidpad) -> list[Path
     figure = skidpad_plot(
         trace["distance_m"], series, Path(folder) / "skidpad.png",
         path_xy=(path.x_m, path.y_m), car_xy=(trace["x_m"], trace["y_m"]),
+        title=(f"Skidpad: the run at {search['highest_stable_kph']:.2f} km/h entry "
+               f"(limit {search['limit_speed_kph']:.2f} km/h)"),
     )  # fmt: skip
     return [figure]
 
 
 def skidpad_plot(distance_m, series: Mapping[str, np.ndarray | Mapping[str, np.ndarray]],
-                 file: Path, path_xy=None, car_xy=None) -> Path:  # fmt: skip
+                 file: Path, path_xy=None, car_xy=None, title="Skidpad") -> Path:  # fmt: skip
     """Speed, lateral acceleration, roll, camber per tyre and steering-wheel angle against
     distance (one panel each); with the driving line and the car's track when given."""
     panels = list(series.items())
@@ -334,7 +440,7 @@ def skidpad_plot(distance_m, series: Mapping[str, np.ndarray | Mapping[str, np.n
         axis.set(ylabel=label)
         axis.grid(True, alpha=0.3)
     axes[len(panels) - 1].set_xlabel("distance [m]")
-    axes[0].set_title("Skidpad")
+    axes[0].set_title(title)
     if path_xy is not None:
         axis = axes[-1]
         axis.plot(*path_xy, "k--", lw=0.8, label="driving line")
