@@ -61,6 +61,7 @@ from fsae_mbs.mbs._exudyn import exu, items
 from fsae_mbs.mbs.road import FlatRoad, Road
 from fsae_mbs.units import G
 from fsae_mbs.vehicle import CORNERS
+from fsae_mbs.vehicle.differential import SLIP_ZONE_RAD_PER_S
 
 #: Index of each rotational coordinate in the driveline node.
 SPIN_FL, SPIN_FR, SPIN_RL, SPIN_RR, CARRIER, CRANK = range(6)
@@ -68,7 +69,7 @@ SPIN_FL, SPIN_FR, SPIN_RL, SPIN_RR, CARRIER, CRANK = range(6)
 #: (wheel-to-wheel, rad/s) and the main clutch (crank, rad/s): friction torque grows
 #: linearly from zero over this speed, so a locked wheel turns at most this fast.
 BRAKE_ZONE_RAD_PER_S = 0.2
-LSD_ZONE_RAD_PER_S = 0.2
+LSD_ZONE_RAD_PER_S = SLIP_ZONE_RAD_PER_S  # the differential law's speed form
 CLUTCH_ZONE_RAD_PER_S = 2.0
 
 

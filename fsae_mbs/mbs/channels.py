@@ -275,12 +275,11 @@ class ChannelRecorder:
 
 def _drive_torque(runtime, i) -> float:
     """Driveline torque on wheel ``i`` (rear wheels; + driving), N m: half the carrier's
-    torque, plus or minus the limited-slip differential's."""
+    torque, plus or minus the limited-slip differential's locking torque."""
     if i < 2 or runtime.static:
         return 0.0
-    half = 0.5 * runtime.t_carrier
-    lsd = runtime.lsd_force
-    return half + lsd if i == SPIN_RL else half - lsd
+    left, right = runtime.differential.wheel_torques_nm(runtime.t_carrier, runtime.lsd_force)
+    return left if i == SPIN_RL else right
 
 
 __all__ = ["CHANNELS", "CODES", "ChannelRecorder", "channel_names", "four_slope_force"]

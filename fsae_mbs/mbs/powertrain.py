@@ -20,9 +20,10 @@ SI units (N m, rad/s) inside; rpm only in names that say so.
 - Differential: open kinematics plus, for a limited-slip unit, clutch packs between the
   two rear wheels of capacity ``C = preload + (|T_in| / 2) (B - 1)/(B + 1)``, so that
   while they slip the wheels' torques ``T_in / 2 +- C`` differ by the bias ratio
-  ``T_slow / T_fast = B`` (plus the preload), the input torque sensed with a
-  50 ms lag (ramp and pack build-up; an instantaneous update set once per step rings
-  with the engine inertia at h = 2 ms); a spool locks them.
+  ``T_slow / T_fast = B`` (plus the preload): the law of
+  :mod:`fsae_mbs.vehicle.differential`, its input torque sensed with a 50 ms lag (ramp
+  and pack build-up; an instantaneous update set once per step rings with the engine
+  inertia at h = 2 ms); a spool locks them.
 - Gear change: the engine torque is cut for the vehicle's ``shift_time_s``; the clutch
   then slips the crank to the new ratio.
 - Brakes: first-order lag of the pedal demand; torque per wheel from the full-pedal total
@@ -114,18 +115,6 @@ def clutch_capacity_nm(powertrain, pedal: float, gear: int) -> float:
         return 0.0
     engaged = 1.0 - min(max(pedal, 0.0), 1.0)
     return powertrain.clutch_capacity_nm * engaged
-
-
-def lsd_capacity_nm(powertrain, input_torque_nm: float) -> float:
-    """Locking torque between the rear wheels of a limited-slip differential, N m.
-
-    ``preload + (|T_in| / 2) (B - 1) / (B + 1)``: with the packs slipping the wheels get
-    ``T_in / 2 + C`` and ``T_in / 2 - C``, whose ratio is the bias ratio ``B`` when the
-    preload is zero.
-    """
-    bias = powertrain.differential_bias_ratio
-    half = 0.5 * abs(input_torque_nm)
-    return powertrain.differential_preload_nm + half * (bias - 1.0) / (bias + 1.0)
 
 
 def driveline_loss_nm(carrier_torque_nm: float, efficiency: float) -> float:

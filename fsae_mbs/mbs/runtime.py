@@ -29,10 +29,11 @@ from fsae_mbs.mbs.powertrain import (
     crank_reaction_nm,
     driveline_loss_nm,
     gear_ratio,
-    lsd_capacity_nm,
     rotor_gyroscopic_moment_nm,
 )
 from fsae_mbs.mbs.tyre_force import WheelContact, WheelTyre
+from fsae_mbs.tyre.backend import FLOAT
+from fsae_mbs.vehicle.differential import Differential
 
 OV = exu.OutputVariableType
 #: Lag of the limited-slip differential's torque sensing (ramp and clutch packs), s.
@@ -82,7 +83,10 @@ class ModelRuntime:
         Aerodynamic loads of that state, N.
     engine_torque, clutch_torque, t_carrier, lsd_force : float
         Engine torque on the crank, clutch torque on it, torque into the differential and
-        the limited-slip differential's torque of the last step, N m (0 parked).
+        the limited-slip differential's locking torque (to the left wheel from the right,
+        :mod:`fsae_mbs.vehicle.differential`) of the last step, N m (0 parked).
+    differential : Differential
+        The rear differential's law.
     inputs, gear
         The driver's inputs in force and the gear engaged.
     """
@@ -113,6 +117,7 @@ class ModelRuntime:
         self.engine = EngineLaw(vehicle.powertrain)
         self.brakes = BrakeLaw(vehicle.brakes, vehicle.setup.brake_balance_front)
         self.powertrain = vehicle.powertrain
+        self.differential = Differential.from_powertrain(vehicle.powertrain)
         self.crank_inertia = vehicle.powertrain.engine_inertia_kg_m2
         self.aero = vehicle.aero
         self.spin_inertia = vehicle.mass.wheel_spin_inertia_kg_m2
@@ -451,7 +456,7 @@ class ModelRuntime:
             # without it the explicit capacity update rings with the engine inertia
             blend = math.exp(-dt / LSD_SENSING_TIME_CONSTANT_S) if dt > 0.0 else 1.0
             self._lsd_torque_next = t_carrier + (self.lsd_torque - t_carrier) * blend
-            capacity = lsd_capacity_nm(self.powertrain, self._lsd_torque_next)
+            capacity = self.differential.capacity_nm(self._lsd_torque_next, FLOAT)
             mbs.SetObjectParameter(model.lsd, "dynamicFrictionForce", capacity)
             self.lsd_force = mbs.GetObjectOutput(model.lsd, OV.Force)
         else:

@@ -1,5 +1,6 @@
 """Vehicle data: frozen dataclasses, no Exudyn. Frame ISO 8855, SI units."""
 
+from fsae_mbs.vehicle.differential import Differential
 from fsae_mbs.vehicle.setup import AxleSetup, DamperClicks, Setup
 from fsae_mbs.vehicle.vehicle import (
     AXLES,
@@ -22,6 +23,7 @@ from fsae_mbs.vehicle.vehicle import (
 
 __all__ = [
     "AXLES", "CORNERS", "CORNER_CODES", "SIDES", "Aero", "AntiRollBar", "AxleSetup",
-    "AxleSuspension", "Brakes", "DamperClicks", "DamperCurves", "EndStops", "FourSlopeDamper",
-    "Hardpoint", "MassProperties", "Powertrain", "Setup", "Steering", "Vehicle",
+    "AxleSuspension", "Brakes", "DamperClicks", "DamperCurves", "Differential", "EndStops",
+    "FourSlopeDamper", "Hardpoint", "MassProperties", "Powertrain", "Setup", "Steering",
+    "Vehicle",
 ]  # fmt: skip

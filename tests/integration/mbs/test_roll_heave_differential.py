@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from fsae_mbs.mbs import Simulation, SimulationSettings, arb_coupling_rate, solve_static
-from fsae_mbs.mbs.powertrain import lsd_capacity_nm
+from fsae_mbs.vehicle.differential import Differential
 
 
 def _turn(vehicle, driver_cls, end=4.0):
@@ -70,7 +70,7 @@ def test_spool_and_limited_slip_in_a_turn(reference_vehicle, speed_hold):
     slip = lsd["spin_rr_rad_per_s"] - lsd["spin_rl_rad_per_s"]
     assert np.all(slip > 0.5)  # the outer (right) wheel runs faster
     torque_in = lsd["drive_torque_rl_nm"] + lsd["drive_torque_rr_nm"]
-    locking = np.array([lsd_capacity_nm(reference_vehicle.powertrain, t) for t in torque_in])
+    locking = Differential.from_powertrain(reference_vehicle.powertrain).capacity_nm(torque_in)
     difference = lsd["drive_torque_rl_nm"] - lsd["drive_torque_rr_nm"]  # slow minus fast
     np.testing.assert_allclose(difference, 2.0 * locking, rtol=0.05)
     powertrain = dataclasses.replace(reference_vehicle.powertrain, differential="spool")

@@ -13,10 +13,10 @@ from fsae_mbs.mbs.powertrain import (
     crank_reaction_nm,
     driveline_loss_nm,
     gear_ratio,
-    lsd_capacity_nm,
     rotor_gyroscopic_moment_nm,
 )
 from fsae_mbs.units import RPM
+from fsae_mbs.vehicle.differential import Differential
 
 
 def test_engine_torque_map_and_throttle(reference_vehicle):
@@ -59,8 +59,9 @@ def test_clutch_differential_ratios(reference_vehicle):
     assert clutch_capacity_nm(pt, 0.0, 0) == 0.0  # neutral
     # bias ratio 2.5: locking torque preload + |T| / 2 (B - 1) / (B + 1); without preload
     # the wheel torques T/2 +- C stand in the ratio B
-    assert lsd_capacity_nm(pt, -300.0) == pytest.approx(20.0 + 150.0 * 1.5 / 3.5)
-    c = lsd_capacity_nm(pt, 300.0) - pt.differential_preload_nm
+    lsd = Differential.from_powertrain(pt)
+    assert lsd.capacity_nm(-300.0) == pytest.approx(20.0 + 150.0 * 1.5 / 3.5)
+    c = lsd.capacity_nm(300.0) - pt.differential_preload_nm
     assert (150.0 + c) / (150.0 - c) == pytest.approx(pt.differential_bias_ratio)
     assert gear_ratio(pt, 1) == pytest.approx(1.60 * 2.50 * 3.50)
 
