@@ -1,9 +1,10 @@
 """The ``fsae-mbs`` command: one entry point, one module per subcommand.
 
 Every subcommand module (``fsae_mbs/cli/<command>.py``) offers ``register(subparsers)``
-and imports only argparse at module level; the work of a command loads inside its
-handler, so that ``fsae-mbs lap`` never pays for Exudyn. The command line is the top floor
-of the package: nothing below it imports it.
+and imports the package's cheap modules at module level; Exudyn, CasADi, SciPy, pandas
+and matplotlib load inside the handler that needs them (each such import says so), so that
+``fsae-mbs --help`` or ``fsae-mbs lap`` never pays for the multibody model. The command line
+is the top floor of the package: nothing below it imports it.
 """
 
 from __future__ import annotations

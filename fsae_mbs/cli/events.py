@@ -1,9 +1,9 @@
 """``fsae-mbs event NAME_OR_FILE VEHICLE_DIR`` and ``fsae-mbs events VEHICLE_DIR``.
 
-Only argparse and the event registry at module level: the choices are the registered
-names (package metadata); the events' titles and run order load when help is shown, the
-event code (and Exudyn) inside the handlers. The handlers print and save what the events
-return (:meth:`~fsae_mbs.result.Outcome.save` into ``OUT/NAME``).
+The choices are the registered names (package metadata); the events' titles and run
+order load when help is shown, the event code (and Exudyn) inside the handlers. The
+handlers print and save what the events return (:meth:`~fsae_mbs.result.Outcome.save`
+into ``OUT/NAME``).
 """
 
 from __future__ import annotations
@@ -15,6 +15,11 @@ from pathlib import Path
 from fsae_mbs.cli.exit_codes import exit_code
 from fsae_mbs.errors import InputError
 from fsae_mbs.events import registry
+from fsae_mbs.events.overview import summary_lines, write_overview
+from fsae_mbs.events.progress import Progress
+from fsae_mbs.events.user_event import run_file
+from fsae_mbs.result import json_text
+from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
 EVENT_FILE_HELP = """\
 event files:
@@ -105,8 +110,6 @@ def event_name(text: str) -> str:
 
 
 def _vehicle(args):
-    from fsae_mbs.vehicle.folder import load_setup, load_vehicle
-
     setup = load_setup(args.setup) if args.setup else None
     return load_vehicle(args.vehicle_dir, setup=setup).on_road(args.road_friction)
 
@@ -119,21 +122,14 @@ def _save(outcome, folder: Path) -> dict:
 
 def run_one(args) -> int:
     """Handler of ``fsae-mbs event``."""
-    from fsae_mbs.events.overview import summary_lines
-    from fsae_mbs.events.progress import Progress
-    from fsae_mbs.events.registry import run_event
-    from fsae_mbs.result import json_text
-
     vehicle = _vehicle(args)
     progress = Progress()
     if args.name.lower().endswith(".toml"):
-        from fsae_mbs.events.user_event import run_file
-
         outcome = run_file(args.name, vehicle, quick=args.quick, progress=progress,
                            road_friction=args.road_friction)  # fmt: skip
         folder_name = Path(args.name).stem
     else:
-        outcome = run_event(args.name, vehicle, quick=args.quick, progress=progress)
+        outcome = registry.run_event(args.name, vehicle, quick=args.quick, progress=progress)
         folder_name = args.name
     progress.close()
     written = _save(outcome, Path(args.out) / folder_name)
@@ -147,10 +143,6 @@ def run_one(args) -> int:
 
 def run_every(args) -> int:
     """Handler of ``fsae-mbs events``."""
-    from fsae_mbs.events.overview import summary_lines, write_overview
-    from fsae_mbs.events.progress import Progress
-    from fsae_mbs.events.registry import run_all
-
     out = Path(args.out)
     vehicle = _vehicle(args)
     written: dict[str, dict] = {}
@@ -159,7 +151,7 @@ def run_every(args) -> int:
         written[name] = _save(outcome, out / name)
 
     progress = Progress()
-    outcomes = run_all(vehicle, quick=args.quick, progress=progress, on_outcome=save)
+    outcomes = registry.run_all(vehicle, quick=args.quick, progress=progress, on_outcome=save)
     progress.close()
     lines = summary_lines(outcomes)
     overview = write_overview(written, out, lines)

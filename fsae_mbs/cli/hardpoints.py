@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from fsae_mbs.io.adams_sub import import_sub_hardpoints
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``import-hardpoints`` subcommand."""
@@ -17,8 +19,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from fsae_mbs.io.adams_sub import import_sub_hardpoints
-
     points = import_sub_hardpoints(args.sub_file, args.csv_file)
     print(f"wrote {len(points)} hardpoints to {args.csv_file}")
     return 0

@@ -1,13 +1,17 @@
 """``fsae-mbs lap``: the quasi-static lap time from the command line.
 
-Only argparse is imported at module level; the lap model loads inside the handler, so the
-command never imports Exudyn. :func:`add_common_arguments` is the argument set of every
-command that drives a car over a track (``fsae-mbs ocp`` uses it too).
+The lap model loads inside the handler; the command never imports Exudyn.
+:func:`add_common_arguments` is the argument set of every command that drives a car over
+a track (``fsae-mbs ocp`` uses it too).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import sys
+
+from fsae_mbs.cli.exit_codes import exit_code
 
 
 def register(subparsers) -> None:
@@ -79,11 +83,7 @@ def _register_lap(subparsers) -> None:
 
 
 def _run_lap(args: argparse.Namespace) -> int:
-    import json
-    import sys
-
-    from fsae_mbs.cli.exit_codes import exit_code
-    from fsae_mbs.cli.lap_command import format_report, run_lap_command, run_statuses
+    from fsae_mbs.cli.lap_command import format_report, run_lap_command, run_statuses  # lazy: scipy
 
     report = run_lap_command(**common_arguments(args), vary=args.vary, workers=args.workers)
     print(json.dumps(report, indent=2) if args.json else format_report(report))

@@ -22,6 +22,9 @@ import numpy as np
 
 from fsae_mbs.errors import InputError
 from fsae_mbs.lapsim.lap import run_lap
+from fsae_mbs.studies.executors import InProcess, LocalPool
+from fsae_mbs.studies.runner import run_study
+from fsae_mbs.studies.study_file import study_from_dict
 from fsae_mbs.track import load_track
 from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
@@ -144,8 +147,6 @@ def variation_study(
         Naming the option ``--vary`` (not a file) for an unknown parameter or a level
         outside its range.
     """
-    from fsae_mbs.studies.study_file import study_from_dict
-
     vehicle = {"folder": str(Path(vehicle_dir).resolve())}
     if setup_path is not None:
         vehicle["setup"] = str(Path(setup_path).resolve())
@@ -178,9 +179,6 @@ def run_variation(study, workers: int | None = None) -> dict:
     workers : int, optional
         Local worker processes; default: in this process.
     """
-    from fsae_mbs.studies.executors import InProcess, LocalPool
-    from fsae_mbs.studies.runner import run_study
-
     (factor,) = study.factors
     executor = InProcess() if workers is None else LocalPool(workers=workers)
     with tempfile.TemporaryDirectory(prefix="fsae-mbs-vary-") as out:

@@ -1,14 +1,16 @@
 """``fsae-mbs ocp``: minimum-lap-time optimal control from the command line.
 
-Only argparse is imported at module level (the ``fsae-mbs`` rule); CasADi and the models
-load inside the handler (:mod:`fsae_mbs.ocp.run`). Frame and units: as
+CasADi and the models load inside the handler (:mod:`fsae_mbs.ocp.run`). Frame and units: as
 :mod:`fsae_mbs.ocp.problem`; the report's keys carry their units.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import sys
 
+from fsae_mbs.cli.exit_codes import exit_code
 from fsae_mbs.cli.lap import add_common_arguments, common_arguments
 
 
@@ -52,11 +54,7 @@ def register(subparsers) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    import json
-    import sys
-
-    from fsae_mbs.cli.exit_codes import exit_code
-    from fsae_mbs.cli.ocp_command import format_report, run_ocp_command
+    from fsae_mbs.cli.ocp_command import format_report, run_ocp_command  # lazy: scipy
 
     report = run_ocp_command(
         **common_arguments(args),

@@ -1,6 +1,6 @@
 """``fsae-mbs report understeer VEHICLE_DIR [--setup A.toml --setup B.toml ...]``.
 
-Only argparse at module level: the runs (and Exudyn) load inside the handler. The report
+The runs (and Exudyn) load inside the handler. The report
 (docs/understeer_report.md) runs the Ackermann test, the step-steer series and the
 constant-radius test (twice: once on a camber-free tyre) per set-up on the full model and
 writes report.html, report.pdf, understeer.csv and understeer.json into OUT.
@@ -11,6 +11,15 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+
+from fsae_mbs.cli.exit_codes import exit_code
+from fsae_mbs.errors import InputError
+from fsae_mbs.report import understeer_report
+from fsae_mbs.report.runs import run_setup
+from fsae_mbs.studies.answers import best_cases, case_setup
+from fsae_mbs.studies.store import StudyReader
+from fsae_mbs.vehicle import Setup
+from fsae_mbs.vehicle.folder import load_setup, load_vehicle
 
 
 def register(subparsers) -> None:
@@ -53,11 +62,6 @@ def register(subparsers) -> None:
 
 
 def run_understeer(args: argparse.Namespace) -> int:
-    from fsae_mbs.cli.exit_codes import exit_code
-    from fsae_mbs.report import understeer_report
-    from fsae_mbs.report.runs import run_setup
-    from fsae_mbs.vehicle.folder import load_setup, load_vehicle
-
     setups = [load_setup(path) for path in args.setup]
     if args.study:
         setups += study_setups(args.study)
@@ -89,11 +93,6 @@ def study_setups(folder) -> list:
     InputError
         Naming the folder when it holds no study or no feasible case.
     """
-    from fsae_mbs.errors import InputError
-    from fsae_mbs.studies.answers import best_cases, case_setup
-    from fsae_mbs.studies.store import StudyReader
-    from fsae_mbs.vehicle import Setup
-
     reader = StudyReader(folder)
     study, table = reader.study, reader.table()
     best = best_cases(study, table)

@@ -1,11 +1,16 @@
 """``fsae-mbs static``: static equilibrium of a car (corner weights, ride heights, alignment).
 
-Only argparse at module level; the multibody model (and Exudyn) loads inside the handler.
+The multibody model (and Exudyn) loads inside the handler.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
+
+from fsae_mbs.cli.exit_codes import exit_code
+from fsae_mbs.result import json_text
+from fsae_mbs.vehicle.folder import load_vehicle
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -25,12 +30,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    import sys
-
-    from fsae_mbs.cli.exit_codes import exit_code
-    from fsae_mbs.mbs.static import run_static
-    from fsae_mbs.result import json_text
-    from fsae_mbs.vehicle.folder import load_vehicle
+    from fsae_mbs.mbs.static import run_static  # lazy: exudyn
 
     vehicle = load_vehicle(args.vehicle_dir, setup=args.setup)
     outcome = run_static(vehicle, speed_m_per_s=args.speed)

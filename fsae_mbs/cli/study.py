@@ -1,14 +1,24 @@
 """``fsae-mbs study``: run a set-up study, show its table, write its plots and summary.
 
-Only argparse is imported at module level; the engine loads inside the handlers.
+The study engine's heavy parts (pandas, pyarrow, Dask) load inside the handlers.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 
 from fsae_mbs.cli.exit_codes import INTERRUPTED, exit_code
+from fsae_mbs.errors import require_extra
+from fsae_mbs.report.optimise_report import write_optimise_report
+from fsae_mbs.report.study_report import write_report
+from fsae_mbs.studies.answers import best_cases
+from fsae_mbs.studies.executors import DaskExecutor, LocalPool
+from fsae_mbs.studies.optimise import run_optimisation
+from fsae_mbs.studies.runner import run_study, study_tasks
+from fsae_mbs.studies.store import StudyReader, case_columns
+from fsae_mbs.studies.study_file import load_study
 
 
 def register(subparsers) -> None:
@@ -93,8 +103,6 @@ def register(subparsers) -> None:
 
 
 def _executor(args, study):
-    from fsae_mbs.studies.executors import DaskExecutor, LocalPool
-
     limit = args.time_limit if args.time_limit is not None else study.time_limit_s
     if args.dask or args.scheduler:
         return DaskExecutor(args.scheduler, args.workers, limit, study.retries)
@@ -102,12 +110,6 @@ def _executor(args, study):
 
 
 def _run(args: argparse.Namespace) -> int:
-    import dataclasses
-
-    from fsae_mbs.report.study_report import write_report
-    from fsae_mbs.studies.runner import run_study
-    from fsae_mbs.studies.study_file import load_study
-
     study = load_study(args.study)
     if args.quick:
         study = dataclasses.replace(study, analysis=dataclasses.replace(study.analysis, quick=True))
@@ -136,21 +138,11 @@ def _run(args: argparse.Namespace) -> int:
 
 def stored_statuses(folder) -> list[str]:
     """The status of every case stored in a study folder (this run's and earlier ones)."""
-    from fsae_mbs.studies.store import StudyReader
-
     table = StudyReader(folder).table()
     return table["status"].tolist() if len(table) else []
 
 
 def _optimise(args: argparse.Namespace) -> int:
-    import dataclasses
-
-    from fsae_mbs.errors import require_extra
-    from fsae_mbs.report.optimise_report import write_optimise_report
-    from fsae_mbs.report.study_report import write_report
-    from fsae_mbs.studies.optimise import run_optimisation
-    from fsae_mbs.studies.study_file import load_study
-
     study = load_study(args.study)
     if "mlp" in study.optimise.surrogates:
         require_extra("sklearn", "optimise")
@@ -200,10 +192,7 @@ def _show(args: argparse.Namespace) -> int:
 
 def show_lines(folder, rows: int = 30) -> list[str]:
     """The text of ``fsae-mbs study show``: counts, the table, best cases, failures."""
-    import pandas as pd
-
-    from fsae_mbs.studies.answers import best_cases
-    from fsae_mbs.studies.store import StudyReader, case_columns
+    import pandas as pd  # lazy: pandas
 
     reader = StudyReader(folder)
     study, table = reader.study, reader.table()
@@ -249,17 +238,12 @@ def _text(value) -> str:
 
 
 def _plot(args: argparse.Namespace) -> int:
-    from fsae_mbs.report.study_report import write_report
-
     for path in write_report(args.folder):
         print(f"wrote {path}")
     return 0
 
 
 def _check(args: argparse.Namespace) -> int:
-    from fsae_mbs.studies.runner import study_tasks
-    from fsae_mbs.studies.study_file import load_study
-
     study = load_study(args.study)
     tasks = study_tasks(study)
     print(

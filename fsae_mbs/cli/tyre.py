@@ -8,6 +8,11 @@ ISO-W axes with unit-bearing keys.
 from __future__ import annotations
 
 import argparse
+import json
+import math
+
+from fsae_mbs.tyre import Pac2002Tyre
+from fsae_mbs.tyre.plots import write_all
 
 
 def register(subparsers) -> None:
@@ -62,8 +67,6 @@ def run_fit(args: argparse.Namespace) -> int:
 
 
 def _point(tyre, args) -> dict[str, float]:
-    import math
-
     fz = tyre.nominal_load if args.fz is None else args.fz
     pressure = None if args.pressure_kpa is None else args.pressure_kpa * 1e3
     vx = tyre.coefficients["LONGVL"] if args.vx is None else args.vx
@@ -99,16 +102,10 @@ def _point(tyre, args) -> dict[str, float]:
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``fsae-mbs tyre``; returns the exit code."""
-    import json
-
-    from fsae_mbs.tyre import Pac2002Tyre
-
     tyre = Pac2002Tyre.from_tir(args.tir)
     if args.road_friction is not None:
         tyre = tyre.with_road_friction(args.road_friction)
     if args.plot is not None:
-        from fsae_mbs.tyre.plots import write_all
-
         pressure = None if args.pressure_kpa is None else args.pressure_kpa * 1e3
         for path in write_all(tyre, args.plot, pressure):
             print(path)

@@ -18,6 +18,7 @@ conversion to ISO happens in :mod:`fsae_mbs.ocp.double_track`.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -202,8 +203,6 @@ def _read_tyre(table: Table):
 
 def _missing_tyre_keys(model: type, values: dict) -> list[str]:
     """The required fields of a dataclass tyre ``model`` that ``values`` lacks."""
-    import dataclasses
-
     if not dataclasses.is_dataclass(model):
         return []
     return [
