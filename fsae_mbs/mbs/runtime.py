@@ -459,6 +459,8 @@ class ModelRuntime:
             capacity = self.differential.capacity_nm(self._lsd_torque_next, FLOAT)
             mbs.SetObjectParameter(model.lsd, "dynamicFrictionForce", capacity)
             self.lsd_force = mbs.GetObjectOutput(model.lsd, OV.Force)
+        elif model.spool is not None:  # the lock's reaction: the split the tyres demand
+            self.lsd_force = mbs.GetObjectOutput(model.spool, OV.Force)
         else:
             self.lsd_force = 0.0
         self.t_carrier = t_carrier

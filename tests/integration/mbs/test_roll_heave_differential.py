@@ -3,8 +3,9 @@
 References: the source model (docs/fsae_reference.md, Anti-roll bars: the anti-roll
 rocker height is the bar's lever length, a longer one is softer: rate (pick-up radius /
 h)^2); the bar rate G pi d^4 / 32 L; a third spring between the rockers stiffens heave
-only; a spool turns both rear wheels alike; a limited-slip unit's packs, while slipping,
-make the wheel torques differ by twice its locking torque.
+only; a spool turns both rear wheels alike and splits the torque as the tyres demand; a
+limited-slip unit's packs, while slipping, make the wheel torques differ by twice its
+locking torque (fsae_mbs/vehicle/differential.py).
 """
 
 from __future__ import annotations
@@ -77,3 +78,10 @@ def test_spool_and_limited_slip_in_a_turn(reference_vehicle, speed_hold):
     spool = _turn(dataclasses.replace(reference_vehicle, powertrain=powertrain), speed_hold, 3.0)
     steady = spool.window(2.5, 3.0)
     np.testing.assert_allclose(steady["spin_rl_rad_per_s"], steady["spin_rr_rad_per_s"], atol=1e-6)
+    # the spool's reaction is the split the tyres demand: in steady spin R (Fx_rl - Fx_rr),
+    # R the loaded radius (the rolling resistance's moments make up the 0.5 % left)
+    radius = float(reference_vehicle.rear.hardpoints["wheel_center"].position[2])
+    demanded = radius * (steady["fx_rl_n"] - steady["fx_rr_n"])
+    locked = steady["drive_torque_rl_nm"] - steady["drive_torque_rr_nm"]
+    np.testing.assert_allclose(locked, demanded, rtol=0.02)
+    assert np.all(locked > 100.0)  # the inner (left) wheel drives, the outer brakes
