@@ -48,6 +48,7 @@ def test_failing_and_killed_cases_are_stored_while_the_others_finish(
         assert row["min:score"] == pytest.approx(expected)
 
 
+@pytest.mark.slow  # cases that sleep past their time limit on a pool
 @pytest.mark.parametrize("per_process", [1, 3])
 def test_a_case_over_its_time_limit_is_killed_and_stored(toy_study, tmp_path, per_process):
     study = load_study(toy_study(options="hang_at = 0.0"))

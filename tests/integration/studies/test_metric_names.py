@@ -23,6 +23,7 @@ def vehicle():
     return load_vehicle(REFERENCE_CAR)
 
 
+@pytest.mark.slow  # every registered event on the plant
 @pytest.mark.parametrize("event", event_names())
 def test_every_metric_of_an_event_is_known(vehicle, event):
     names = metric_names(AnalysisSpec("event", event=event, quick=True))

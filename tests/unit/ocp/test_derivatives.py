@@ -33,6 +33,7 @@ def _derivatives(problem, w, lam_f, lam_g):
     return jac, grad, np.triu(hess)
 
 
+@pytest.mark.slow  # four NLPs built with their derivatives (and the meta-model fit)
 @pytest.mark.parametrize("scheme", ["trapezoidal", "radau"])
 def test_assembled_equals_casadi_derivatives(vehicle_and_models, scheme):
     vehicle, models = vehicle_and_models

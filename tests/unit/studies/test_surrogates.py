@@ -31,6 +31,7 @@ def test_a_shared_model_predicts_each_objective_as_its_own_would(kind):
     np.testing.assert_allclose(together, apart, rtol=1e-9, atol=1e-9)
 
 
+@pytest.mark.slow  # trains a neural network per objective
 def test_the_network_fits_one_network_per_objective():
     pytest.importorskip("sklearn")
     x, y, points = _data()
