@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 
@@ -73,8 +74,6 @@ def require_extra(module: str, extra: str) -> None:
     extra : str
         The package extra that installs it (e.g. ``"ocp"`` for ``fsae_mbs[ocp]``).
     """
-    import importlib.util
-
     if importlib.util.find_spec(module) is None:
         raise MissingExtraError(
             f"this needs the optional dependency '{module}': pip install 'fsae_mbs[{extra}]'"

@@ -16,6 +16,7 @@ from pathlib import Path as FilePath
 import numpy as np
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.io.tables import read_numeric_columns
 
 
 @dataclass(frozen=True)
@@ -162,8 +163,6 @@ class Path:
     @classmethod
     def from_csv(cls, file: str | FilePath, name: str | None = None) -> Path:
         """Read a path from a CSV file with columns ``x_m,y_m`` (header row required)."""
-        from fsae_mbs.io.tables import read_numeric_columns
-
         columns = read_numeric_columns(FilePath(file), ("x_m", "y_m"))
         return cls(columns["x_m"], columns["y_m"], name=name or FilePath(file).stem)
 

@@ -18,7 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsae_mbs import mbs
 from fsae_mbs.drivers import Event, MiniEventDriver
+from fsae_mbs.errors import SimulationError
+from fsae_mbs.mbs import SimulationSettings
 
 
 @dataclass
@@ -92,8 +95,7 @@ class FullModelBackend:
         self, vehicle, event: Event, driver: MiniEventDriver, end_time_s: float,
         output_interval_s: float | None = None,
     ):  # fmt: skip
-        from fsae_mbs.errors import SimulationError
-        from fsae_mbs.mbs import Simulation
+        from fsae_mbs.mbs import Simulation  # lazy: exudyn
 
         settings = self.simulation_settings(event, end_time_s)
         if output_interval_s is not None:  # recording finer than the step integrates finer
@@ -112,8 +114,6 @@ class FullModelBackend:
 
     def simulation_settings(self, event: Event, end_time_s: float):
         """The model's settings for ``event``: road, friction, start speed and gear."""
-        from fsae_mbs.mbs import SimulationSettings
-
         return SimulationSettings(
             end_time_s=end_time_s,
             initial_speed_m_per_s=event.initial_speed_m_per_s,
@@ -126,8 +126,6 @@ class FullModelBackend:
 
 def road_of(event: Event):
     """The model's road description for the event's :class:`~fsae_mbs.drivers.Road`."""
-    from fsae_mbs import mbs
-
     parameters = dict(event.road.parameters)
     if event.road.kind == "tilt":
         return mbs.TiltingPlatform(**parameters)

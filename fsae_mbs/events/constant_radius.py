@@ -35,11 +35,13 @@ from fsae_mbs.drivers import (
     Segment,
     SpeedControllerTuning,
     SpinAbort,
+    steering_ratio_estimate,
     time_over,
 )
 from fsae_mbs.drivers import Path as DrivingLine
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events import plots
+from fsae_mbs.events import steady_state_analysis as understeer
 from fsae_mbs.events.definition import EventDefinition, Input
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.procedure import road_friction, select_gear
@@ -138,9 +140,6 @@ def figures(run: EventRun) -> dict:
     The run option ``tau_s`` is the overall steering ratio road-wheel / steering-wheel
     angle (None: the geometric estimate of the steering).
     """
-    from fsae_mbs.drivers import steering_ratio_estimate
-    from fsae_mbs.events import steady_state_analysis as understeer
-
     procedure, vehicle = run.procedure, run.vehicle
     tau_s = run.options["tau_s"] or steering_ratio_estimate(vehicle)
     points = steady_bins(run.output, procedure)

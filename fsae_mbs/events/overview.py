@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from fsae_mbs.events import registry
+from fsae_mbs.events import registry, user_event
 from fsae_mbs.result import Outcome, Status, json_text
 
 #: The verdict column of each status.
@@ -20,9 +20,7 @@ def key_figures(name: str, summary: dict) -> str:
     """The event's key figures for the table (a user's event file with the generic
     analysis: its own; "" for an event the registry does not know)."""
     if summary.get("analysis") == "generic":
-        from fsae_mbs.events.user_event import key_figures as generic
-
-        return generic(summary)
+        return user_event.key_figures(summary)
     if name not in registry.NAMES:
         return ""
     return registry.definition(name).key_figures(summary)

@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fsae_mbs.figures import pyplot, save
+
 CORNER_STYLE = {"fl": "C0-", "fr": "C1-", "rl": "C2--", "rr": "C3--"}
 #: Figure width and the margins around and between the panels, inches: fixed, so that
 #: saving draws once (a tight layout measured every label first: 40 % of the time).
@@ -19,8 +21,6 @@ MARGINS_IN = {"left": 0.85, "right": 0.2, "top": 0.4, "bottom": 0.55, "between":
 
 def new_figure(rows: int = 1, height: float = 3.2):
     """A figure of ``rows`` panels stacked, ``height`` inches each: (figure, axes)."""
-    from fsae_mbs.figures import pyplot
-
     plt = pyplot()
     total = height * rows
     figure, axes = plt.subplots(rows, 1, figsize=(WIDTH_IN, total), squeeze=False)
@@ -36,8 +36,6 @@ def new_figure(rows: int = 1, height: float = 3.2):
 
 def save_figure(figure, file: Path) -> Path:
     """Write ``figure`` to ``file``; returns the path."""
-    from fsae_mbs.figures import save
-
     return save(figure, file)
 
 

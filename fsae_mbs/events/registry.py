@@ -25,6 +25,8 @@ from functools import cache
 from types import ModuleType
 
 from fsae_mbs.errors import InputError
+from fsae_mbs.events.definition import EventDefinition
+from fsae_mbs.events.progress import EventDone
 from fsae_mbs.plugins import EVENTS as REGISTERED
 
 
@@ -65,8 +67,6 @@ class EventEntry:
 @cache
 def _definition(entry: EventEntry):
     """The checked ``EVENT`` of an entry's module (its name is the entry point's)."""
-    from fsae_mbs.events.definition import EventDefinition
-
     attribute = entry.module.partition(":")[2] or "EVENT"
     declared = getattr(entry.load(), attribute, None)
     if not isinstance(declared, EventDefinition):
@@ -155,8 +155,6 @@ def run_all(
     dict of str to Outcome
         By event name, in run order.
     """
-    from fsae_mbs.events.progress import EventDone
-
     progress = progress or _quiet
     outcomes: dict = {}
     events = in_run_order("fsae")

@@ -87,7 +87,7 @@ def fit_slope(x, y, confidence: float = 0.95) -> Slope:
     ValueError
         With fewer than two points or no spread in ``x``.
     """
-    from scipy import stats
+    from scipy import stats  # lazy: scipy
 
     x, y = np.asarray(x, float), np.asarray(y, float)
     if x.size < 2 or np.ptp(x) <= 0.0:

@@ -28,6 +28,7 @@ from fsae_mbs.drivers import (
     Road,
     SpinAbort,
     Step,
+    steering_ratio_estimate,
     time_over,
 )
 from fsae_mbs.events import analysis, plots
@@ -111,8 +112,6 @@ def figures(run: EventRun) -> dict:
     The run option ``tau_s`` is the steering ratio of the Ackermann test, for delta_p =
     tau_s x steering-wheel angle (None: the geometric estimate).
     """
-    from fsae_mbs.drivers import steering_ratio_estimate
-
     output, procedure, vehicle = run.output, run.procedure, run.vehicle
     trace = output.trace
     time_s = trace["time_s"]

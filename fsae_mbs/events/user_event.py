@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.drivers import Event, load_event
+from fsae_mbs.drivers import Event, MiniEventDriver, load_event
 from fsae_mbs.drivers.event_file import run_options
 from fsae_mbs.errors import InputError
 from fsae_mbs.events import bend, registry
@@ -121,8 +121,6 @@ class PlayFileEvent:
     def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
         """Play the file's event for the file's end time (the registered event's ``event``,
         ``driver`` and ``end_time_s`` are not used)."""
-        from fsae_mbs.drivers import MiniEventDriver
-
         own = MiniEventDriver.for_vehicle(self.event, vehicle)
         return self.backend(vehicle, self.event, own, self.end_time_s,
                             output_interval_s=output_interval_s)  # fmt: skip
