@@ -3,9 +3,7 @@
 Frame: the vehicle frame (ISO 8855 at design: x forward, y left, z up, m; ground at z = 0).
 
 The corner geometry comes from :func:`fsae_mbs.kinematics.design_geometry` (design
-position with the set-up's static camber, toe and anti-roll rocker height applied). If the
-kinematics package does not provide it, the tabulated points are used with the wheel's
-spindle turned by the static camber and toe (exact at zero camber and toe).
+position with the set-up's static camber, toe and anti-roll rocker height applied).
 
 Bodies of the model and their mass (the vehicle's total stays exact, tested):
 
@@ -22,12 +20,12 @@ Bodies of the model and their mass (the vehicle's total stays exact, tested):
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from fsae_mbs.errors import AssemblyError
+from fsae_mbs.kinematics.geometry import design_geometry
 from fsae_mbs.vehicle import CORNER_CODES, CORNERS
 
 #: ASSUMED: mass of one rocker (bell crank with bearings), kg; taken from the sprung mass.
@@ -114,29 +112,6 @@ def _unit(vector: np.ndarray, what: str) -> np.ndarray:
     return vector / norm
 
 
-def _design_geometry():
-    """The kinematics package's ``design_geometry`` if it is there, else None."""
-    try:
-        from fsae_mbs.kinematics.geometry import design_geometry
-    except ImportError:
-        return None
-    return design_geometry
-
-
-def _fallback_geometry(vehicle, axle: str, side: str) -> tuple[dict, np.ndarray]:
-    """Tabulated points; spindle turned by the set-up's static camber and toe."""
-    settings = vehicle.setup.axle(axle)
-    sign = 1.0 if side == "left" else -1.0
-    camber, toe = settings.static_camber_rad, settings.static_toe_rad
-    # camber (+ top outboard) and toe (+ toe-in) -> spin axis pointing +y
-    gamma = -sign * camber  # ISO inclination
-    steer = -sign * toe
-    spin = np.array(
-        [-math.sin(steer) * math.cos(gamma), math.cos(steer) * math.cos(gamma), math.sin(gamma)]
-    )
-    return vehicle.axle(axle).points(side), spin
-
-
 def corner(vehicle, axle: str, side: str) -> Corner:
     """The model data of one corner (see :class:`Corner`).
 
@@ -147,13 +122,9 @@ def corner(vehicle, axle: str, side: str) -> Corner:
         suspension cannot reach.
     """
     _check_hardpoints(vehicle.axle(axle).points(side), axle, side)
-    design = _design_geometry()
-    if design is not None:
-        geometry = design(vehicle, axle, side)
-        points = {name: np.array(value, dtype=float) for name, value in geometry.points.items()}
-        spin = np.array(geometry.spin_axis, dtype=float)
-    else:
-        points, spin = _fallback_geometry(vehicle, axle, side)
+    geometry = design_geometry(vehicle, axle, side)
+    points = {name: np.array(value, dtype=float) for name, value in geometry.points.items()}
+    spin = np.array(geometry.spin_axis, dtype=float)
     suspension = vehicle.axle(axle)
     links = {}
     for name, inner, outer in UPRIGHT_LINKS:
