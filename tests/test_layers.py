@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -126,3 +127,29 @@ def test_the_layer_contract_is_kept():
     )  # fmt: skip
     assert run.returncode == 0, run.stdout + run.stderr
     assert "1 kept, 0 broken" in run.stdout
+
+
+def imports_inside_functions() -> list[tuple[str, int, str]]:
+    """(file, line, source) of every import statement inside a function of the package."""
+    found = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        lines = path.read_text().splitlines()
+        for function in ast.walk(ast.parse("\n".join(lines))):
+            if not isinstance(function, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            for node in ast.walk(function):
+                if isinstance(node, (ast.Import, ast.ImportFrom)):
+                    text = " ".join(lines[node.lineno - 1 : node.end_lineno])
+                    found.append((path.relative_to(REPO).as_posix(), node.lineno, text))
+    return found
+
+
+def test_every_import_inside_a_function_names_the_dependency_it_defers():
+    """An import inside a function is there to keep Exudyn, CasADi, SciPy, pandas and the
+    like out of a cheap import path; it says which (``# lazy: casadi``). Any other import
+    belongs at the top of its module."""
+    found = imports_inside_functions()
+    assert len(found) > 20  # the walk sees them
+    unnamed = [f"{file}:{line}: {text.strip()}" for file, line, text in found
+               if not re.search(r"# lazy: \w", text)]  # fmt: skip
+    assert unnamed == []
