@@ -31,3 +31,23 @@ class PlantBackend:
         output = RunOutput(channels, driver, None, None, time.perf_counter() - start)
         self.outputs.append(output)
         return output
+
+
+class NoTiltPlant(PlantBackend):
+    """The plant cannot tilt: it returns no normal forces for the tilt test (an ERROR)."""
+
+    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
+        if event.road.kind != "tilt":
+            return super().__call__(vehicle, event, driver, end_time_s)
+        run = super().__call__(vehicle, event, driver, 1.0)
+        run.channels = {"time_s": run.channels["time_s"]}
+        return run
+
+
+class DivergingPlant(PlantBackend):
+    """A model that stops part way with an error (as SimulationError reports it)."""
+
+    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
+        run = super().__call__(vehicle, event, driver, 0.3)
+        run.error = "simulation stopped at t = 0.3000 s: the step diverged"
+        return run

@@ -8,32 +8,12 @@ from __future__ import annotations
 import json
 
 import pytest
-from plant_backend import PlantBackend
+from plant_backend import DivergingPlant, NoTiltPlant, PlantBackend
 from support import REFERENCE_CAR, REPO
 
 from fsae_mbs.cli import main
 from fsae_mbs.cli.exit_codes import exit_code
 from fsae_mbs.events import registry
-
-
-class _DivergingPlant(PlantBackend):
-    """A model that stops part way with an error (as SimulationError reports it)."""
-
-    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
-        run = super().__call__(vehicle, event, driver, 0.3)
-        run.error = "simulation stopped at t = 0.3000 s: the step diverged"
-        return run
-
-
-class _NoTiltPlant(PlantBackend):
-    """The plant cannot tilt: it returns no normal forces, so the tilt test is an ERROR."""
-
-    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
-        if event.road.kind != "tilt":
-            return super().__call__(vehicle, event, driver, end_time_s)
-        run = super().__call__(vehicle, event, driver, 1.0)
-        run.channels = {"time_s": run.channels["time_s"]}
-        return run
 
 
 @pytest.fixture
@@ -66,7 +46,7 @@ def test_exit_code_of_statuses():
         ("ackermann", PlantBackend(), "passed", 0, 0),
         # no grip: the car ran and lost the line at every speed, a FAIL verdict
         ("skidpad", PlantBackend(friction=0.2), "failed", 0, 1),
-        ("brake", _DivergingPlant(), "error", 1, 1),
+        ("brake", DivergingPlant(), "error", 1, 1),
     ],
 )
 def test_event_exit_code_follows_its_status(
@@ -84,7 +64,7 @@ def test_event_exit_code_follows_its_status(
 @pytest.mark.slow  # every event on the plant
 def test_events_exit_1_when_one_event_ends_in_error(on_plant, tmp_path, capsys):
     """Guards ``fsae-mbs events``: the plant's tilt test is an ERROR, the others complete."""
-    on_plant(_NoTiltPlant())
+    on_plant(NoTiltPlant())
     out = tmp_path / "out"
     assert main(["events", str(REFERENCE_CAR), "--quick", "--out", str(out)]) == 1
     summaries = json.loads((out / "events_summary.json").read_text())

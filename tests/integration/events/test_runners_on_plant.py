@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 from plant import PlantParameters
-from plant_backend import PlantBackend
+from plant_backend import DivergingPlant, NoTiltPlant, PlantBackend
 from support import REFERENCE_CAR
 
 from fsae_mbs import load_vehicle
@@ -174,7 +174,7 @@ def test_step_steer_keeps_only_steps_that_reached_a_steady_state(vehicle):
 @pytest.mark.slow  # every event on the plant
 def test_events_run_all_in_order_and_write_every_summary(vehicle, tmp_path):
     messages = []
-    reports = run_all(vehicle, quick=True, backend=_NoTiltPlant(), progress=messages.append,
+    reports = run_all(vehicle, quick=True, backend=NoTiltPlant(), progress=messages.append,
                       on_outcome=lambda name, outcome: outcome.save(tmp_path / name))  # fmt: skip
     assert list(reports) == ["tilt", "brake", "acceleration", "ackermann", "skidpad",
                              "step-steer"]  # fmt: skip
@@ -187,28 +187,8 @@ def test_events_run_all_in_order_and_write_every_summary(vehicle, tmp_path):
     assert any("skidpad" in m for m in messages)
 
 
-class _NoTiltPlant(PlantBackend):
-    """The plant cannot tilt: it returns no normal forces for the tilt test."""
-
-    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
-        if event.road.kind != "tilt":
-            return super().__call__(vehicle, event, driver, end_time_s)
-        run = super().__call__(vehicle, event, driver, 1.0)
-        run.channels = {"time_s": run.channels["time_s"]}
-        return run
-
-
-class _DivergingPlant(PlantBackend):
-    """A model that stops part way with an error (as SimulationError reports it)."""
-
-    def __call__(self, vehicle, event, driver, end_time_s, output_interval_s=None):
-        run = super().__call__(vehicle, event, driver, 0.3)
-        run.error = "simulation stopped at t = 0.3000 s: the step diverged"
-        return run
-
-
 def test_a_model_failure_is_reported_and_what_was_computed_still_written(vehicle, tmp_path):
-    backend = _DivergingPlant()
+    backend = DivergingPlant()
     report = run_event("brake", vehicle, quick=True, backend=backend)
     report.save(tmp_path / "brake")
     summary = json.loads((tmp_path / "brake" / "summary.json").read_text())
