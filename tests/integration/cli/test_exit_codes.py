@@ -43,9 +43,10 @@ def test_exit_code_of_statuses():
 @pytest.mark.parametrize(
     ("event", "backend", "status", "code", "strict_code"),
     [
-        ("ackermann", PlantBackend(), "passed", 0, 0),
+        # (the long tier: a whole event on the plant, twice)
+        pytest.param("ackermann", PlantBackend(), "passed", 0, 0, marks=pytest.mark.slow),
         # no grip: the car ran and lost the line at every speed, a FAIL verdict
-        ("skidpad", PlantBackend(friction=0.2), "failed", 0, 1),
+        pytest.param("skidpad", PlantBackend(friction=0.2), "failed", 0, 1, marks=pytest.mark.slow),
         ("brake", DivergingPlant(), "error", 1, 1),
     ],
 )

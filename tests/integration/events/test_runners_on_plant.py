@@ -95,6 +95,7 @@ def test_acceleration_time_is_taken_between_the_photocells(vehicle):
     assert 0.0 < summary["peak_long_acc_g"] <= summary["peak_long_acc_raw_g"]
 
 
+@pytest.mark.slow  # the skidpad speed search on the plant
 def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle, tmp_path):
     report = run_event("skidpad", vehicle, quick=True, backend=PlantBackend())
     report.save(tmp_path / "skidpad")

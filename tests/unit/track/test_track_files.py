@@ -46,10 +46,10 @@ def test_every_shipped_track_loads(path):
 @pytest.mark.parametrize(
     "name", ["fsae_acceleration.csv", "fsae_skidpad.csv", "fsae_autocross.csv"]
 )
-def test_shipped_files_match_the_generator(generator, name):
+def test_shipped_files_match_the_generator(generator, name, tmp_path):
     """The files are the script's output (numbers compared to 0.1 mm)."""
     text = generator.FILES[name]()
-    fresh = TRACKS / "_fresh.csv"
+    fresh = tmp_path / "_fresh.csv"  # not in tracks/: another worker may write one too
     try:
         fresh.write_text(text)
         new = read_track_table(fresh)
