@@ -3,7 +3,8 @@
 - its numbers: on the linear plant (see tests/integration/events/test_constant_radius.py) both
   methods give the closed-form K_us (within 3 % and 5 %: the plant is a dynamic model,
   not the closed form; the closed form itself is reproduced exactly by the analysis in
-  tests/unit/events/test_steady_state_analysis.py), and the CSV, JSON, HTML and PDF carry the same values;
+  tests/unit/events/test_steady_state_analysis.py), and the CSV, JSON, HTML and PDF carry
+  the same values;
 - the HTML is self-contained: every image a data URI, no script, stylesheet, font or
   address from outside;
 - the PDF has the text pages and one page per figure, and its text holds the K_us values
