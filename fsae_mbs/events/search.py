@@ -153,11 +153,11 @@ def limit_speed_search(
         why = f"still stable at {stable:.2f} m/s after {len(runs)} runs (no upper bound)"
         return SearchOutcome(stable, None, runs, why, HIGHEST_STABLE)
     while True:
-        line = margin_zero(runs, stable, unstable)
-        zero = None if line is None else line[0]
+        found = margin_zero(runs, stable, unstable)
+        zero = None if found is None else found[0]
         if zero is not None and zero - stable <= tolerance_m_per_s:
             why = "converged on the stability margin"
-            return SearchOutcome(zero, unstable, runs, why, MARGIN, zero - stable, *line[1:])
+            return SearchOutcome(zero, unstable, runs, why, MARGIN, zero - stable, *found[1:])
         if unstable - stable <= tolerance_m_per_s + 1e-12:
             return SearchOutcome(stable, unstable, runs, "converged", BISECTION, unstable - stable)
         if len(runs) >= max_runs:
