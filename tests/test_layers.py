@@ -13,6 +13,7 @@ import os
 import re
 import shutil
 import subprocess
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -39,6 +40,7 @@ def _imported(node: ast.AST, module: str, is_package: bool) -> list[str]:
     return [base, *(f"{base}.{alias.name}" for alias in node.names)]
 
 
+@cache  # read by three tests: the source is parsed once a session
 def module_graph() -> dict[str, set[str]]:
     """Module -> the package's modules it imports (anywhere in its body)."""
     files = {_module_name(path): path for path in PACKAGE.rglob("*.py")}

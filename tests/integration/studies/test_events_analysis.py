@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from support import REFERENCE_CAR
 
 from fsae_mbs import load_vehicle
@@ -10,6 +11,7 @@ from fsae_mbs.result import Status
 from fsae_mbs.studies.analyses import AnalysisSpec, run_analysis
 
 
+@pytest.mark.slow  # a study case of several events on the full model
 def test_each_events_metrics_come_through_under_its_name():
     car = load_vehicle(REFERENCE_CAR).on_road(0.75)
     spec = AnalysisSpec("events", events=("j-turn", "brake-in-turn"), quick=True)
