@@ -316,9 +316,9 @@ class _Limits:
 
     # -- per-tyre capacities ------------------------------------------------------------
     def capacities(self, v, ax, ay):
-        """Each tyre's lateral peak (in the direction of the turn), shape (4, ...), N, and
-        the rear tyres' traction and braking peaks and slip stiffnesses
-        (:class:`~fsae_mbs.lapsim.axles.RearTyres`)."""
+        """Each tyre's lateral peak (in the direction of the turn), shape (4, ...), N; the
+        rear tyres' traction and braking peaks and slip stiffnesses
+        (:class:`~fsae_mbs.lapsim.axles.RearTyres`); the front tyres' braking peaks, N."""
         state = self.car.corner_states(v, ax, ay)
         weights = self.peaks.weights(state["fz_n"], state["inclination_rad"])
         lateral = self.peaks.lateral_n(weights, np.asarray(ay) >= 0.0)
