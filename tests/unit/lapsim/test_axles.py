@@ -157,3 +157,19 @@ def test_ellipse_limits_sit_on_the_friction_ellipse(car):
         moment = 0.5 * track * (total - 2.0 * left_force)
         use = lateral_use(car, lateral, ay, moment)[1]
         assert (limit / peak) ** 2 + use**2 == pytest.approx(1.0, rel=1e-12), side
+
+
+def test_a_viscous_coupling_follows_the_wheels_speeds(car):
+    """A viscous coupling (k = 10.47 N m s/rad, the published F1 car's) carries ``k dw`` at
+    the wheels' kinematic speed difference ``dw = t_r ay / (v r)`` whatever the tyres ask,
+    to the slower inner wheel; its traction limit is ``2 min(l - k dw / r, r + k dw / r)``
+    with the wheels' force limits."""
+    law = dataclasses.replace(car, differential=Differential("viscous", viscous_nm_s_per_rad=10.47))
+    radius, track = car.drive.wheel_radius_m, car.suspension.rear.track_m
+    locking = 10.47 * track * 15.0 / (11.5 * radius)
+    left, right, _ = rear_split(
+        law, 11.5, 15.0, radius * 200.0, 0.0, tyres((600.0, 1800.0), (25e3, 65e3))
+    )
+    assert (left, right) == pytest.approx((100.0 + locking / radius, 100.0 - locking / radius))
+    limit = traction_limit_n(law, 600.0, 1800.0, 11.5, 15.0)
+    assert limit == pytest.approx(2.0 * min(600.0 - locking / radius, 1800.0 + locking / radius))
