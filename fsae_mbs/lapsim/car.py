@@ -27,7 +27,7 @@ import numpy as np
 from fsae_mbs.errors import InputError
 from fsae_mbs.lapsim.suspension import SuspensionSummary
 from fsae_mbs.units import RPM, G
-from fsae_mbs.vehicle import CORNERS, Aero, Brakes, Differential, Powertrain, Vehicle
+from fsae_mbs.vehicle import CORNERS, Aero, Brakes, Powertrain, Vehicle
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,9 +152,10 @@ class QuasiStaticCar:
         Axle -> inflation pressure, Pa (None: the tyre's default).
     road_friction : float
         Road friction scale already applied to the tyres, -.
-    differential : Differential
-        The rear differential's law (:mod:`fsae_mbs.vehicle.differential`), the full
-        model's: its kind, preload and bias ratios.
+    differential : str
+        ``"spool"``, ``"limited_slip"`` or ``"open"``.
+    differential_bias_ratio : float
+        Largest torque ratio between the rear wheels of a limited-slip differential, -.
     gravity : float
         m/s^2.
     """
@@ -172,7 +173,8 @@ class QuasiStaticCar:
     tyres: dict
     tyre_pressure_pa: dict
     road_friction: float = 1.0
-    differential: Differential = Differential("limited_slip", 0.0, 2.5, 2.5)
+    differential: str = "limited_slip"
+    differential_bias_ratio: float = 2.5
     gravity: float = G
     notes: dict = field(default_factory=dict)
 
@@ -225,7 +227,8 @@ class QuasiStaticCar:
             tyres=tyres,
             tyre_pressure_pa={a: vehicle.setup.axle(a).tyre_pressure_pa for a in ("front", "rear")},
             road_friction=road_friction,
-            differential=Differential.from_powertrain(pt),
+            differential=pt.differential,
+            differential_bias_ratio=pt.differential_bias_ratio,
             notes={"setup": vehicle.setup.name},
         )
 

@@ -7,8 +7,7 @@ At every speed of a grid the envelope holds:
 
 - the cornering limits for left and for right turns, from the yaw-moment balance (each
   axle's lateral force is ``m ay`` times its static weight share, moved between the axles
-  by the yaw moment of the rear wheels' split through the differential,
-  :func:`~fsae_mbs.lapsim.axles.rear_split`, driving and braking): the steady limit
+  by the yaw moment of the rear drive split, :func:`rear_drive_split`): the steady limit
   ``ay_steady(v)``, the largest lateral acceleration held at constant speed (the driven
   rear tyres also carry the drag and rolling resistance), and the largest one,
   ``ay_max(v)``, reached coasting or braking lightly. The g-g diagram leans: with the
@@ -36,7 +35,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fsae_mbs.lapsim.axles import RearTyres, rear_axle, traction_limit_n
 from fsae_mbs.lapsim.car import QuasiStaticCar
 from fsae_mbs.lapsim.tyre_limits import CornerPeaks, cached_tyre_limits
 from fsae_mbs.vehicle import CORNERS
@@ -315,31 +313,46 @@ class _Limits:
         self.peaks = CornerPeaks([limits[corner] for corner in CORNERS])
 
     # -- per-tyre capacities ------------------------------------------------------------
-    def capacities(self, v, ax, ay):
-        """Each tyre's lateral peak (in the direction of the turn), shape (4, ...), N; the
-        rear tyres' traction and braking peaks and slip stiffnesses
-        (:class:`~fsae_mbs.lapsim.axles.RearTyres`); the front tyres' braking peaks, N."""
+    def capacities(self, v, ax, ay, traction=True, braking=True):
+        """Lateral, traction and braking peaks of each tyre, shape (4, ...), N.
+
+        The traction or braking peaks are None when not asked for.
+        """
         state = self.car.corner_states(v, ax, ay)
         weights = self.peaks.weights(state["fz_n"], state["inclination_rad"])
         lateral = self.peaks.lateral_n(weights, np.asarray(ay) >= 0.0)
-        braking = self.peaks.braking_n(weights)
-        rear = tuple(w[2:] for w in weights)
-        tyres = RearTyres(
-            tuple(self.peaks.traction_n(rear)),
-            tuple(braking[2:]),
-            tuple(self.peaks.slip_stiffness_n(rear)),
-        )
-        return lateral, tyres, braking[:2]
+        drive = self.peaks.traction_n(weights) if traction else None
+        brake = self.peaks.braking_n(weights) if braking else None
+        return lateral, drive, brake
+
+    def lateral_use(self, lateral, ay, yaw_moment_nm=0.0):
+        """Each axle's lateral force over its capacity, shape (2, ...), with the yaw
+        moment of the longitudinal forces (ISO, N m) balanced by the axles."""
+        front, rear = axle_lateral_forces(self.car, ay, yaw_moment_nm)
+        use_front = np.abs(front) / np.maximum(lateral[0] + lateral[1], 1e-9)
+        use_rear = np.abs(rear) / np.maximum(lateral[2] + lateral[3], 1e-9)
+        return np.array([use_front, use_rear])
 
     # -- feasibility ----------------------------------------------------------------------
-    def drive_capacity(self, v, ay, drive_n, caps):
+    def drive_capacity(self, lateral, traction, ay, drive_n):
         """Largest total drive force the rear tyres can give (through the differential),
         and each axle's lateral use while they give ``drive_n``."""
-        lateral, tyres, _ = caps
-        torque = self.car.drive.wheel_radius_m * np.maximum(drive_n, 0.0)
-        rear = rear_axle(self.car, v, ay, torque, 0.0, lateral, tyres)
-        capacity = traction_limit_n(self.car, *rear.limits.traction_n, v, ay)
-        return capacity, rear.use
+        _, _, moment = rear_drive_split(
+            self.car, np.maximum(drive_n, 0.0), traction[2], traction[3]
+        )
+        use = self.lateral_use(lateral, ay, moment)
+        spare = np.sqrt(np.clip(1.0 - use[1] ** 2, 0.0, 1.0))
+        left, right = traction[2] * spare, traction[3] * spare
+        return self._differential(left, right), use
+
+    def _differential(self, left, right):
+        car = self.car
+        if car.differential == "spool":
+            return left + right
+        if car.differential == "open":
+            return 2.0 * np.minimum(left, right)
+        bias = car.differential_bias_ratio
+        return np.minimum(left + right, (1.0 + bias) * np.minimum(left, right))
 
     def traction_margin(self, terms: _SpeedTerms, ax, ay, caps):
         """How far the tyres are inside their limits accelerating the car at ``ax`` while
@@ -354,34 +367,25 @@ class _Limits:
         """
         car = self.car
         tyre_force = (car.mass_kg + terms.front_wheels_kg) * ax + terms.resistance_n
-        capacity, use = self.drive_capacity(terms.v, ay, tyre_force, caps)
+        capacity, use = self.drive_capacity(caps[0], caps[1], ay, tyre_force)
         margin = (capacity + FEASIBILITY_MARGIN - tyre_force) / car.weight_n
         lateral = 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1])
         return np.maximum(np.minimum(margin, lateral), -1.0)
 
     def brake_margin(self, terms: _SpeedTerms, decel, ay, caps):
         """As :meth:`traction_margin`, braking at ``decel`` (> 0) while turning at ``ay``
-        (fixed brake balance: every wheel's share within its spare grip; the brake torque).
-
-        The rear wheels carry the differential's locking torque as well: no torque goes
-        into it (the quasi-static car has no engine braking), so a clutch pack holds up to
-        its preload (:func:`~fsae_mbs.lapsim.axles.rear_split`).
-        """
+        (fixed brake balance: every wheel's share within its spare grip; the brake torque)."""
         car = self.car
         force = np.maximum(car.mass_kg * decel - terms.resistance_n, 0.0)
-        lateral, tyres, braking_front = caps
+        lateral, _, braking = caps
+        use = self.lateral_use(lateral, ay)
         beta = car.brake_balance_front
-        rear = rear_axle(car, terms.v, ay, 0.0, (1.0 - beta) * force, lateral, tyres)
-        use = rear.use
         margin = 1.0 + FEASIBILITY_MARGIN - np.maximum(use[0], use[1])
         slack = car.max_brake_force_n() + FEASIBILITY_MARGIN - force
-        spare = np.sqrt(np.clip(1.0 - use[0] ** 2, 0.0, 1.0))
-        for peak in braking_front:
-            slack = np.minimum(slack, peak * spare + FEASIBILITY_MARGIN - 0.5 * beta * force)
-        limits = rear.limits
-        for index, wheel in enumerate((rear.left_n, rear.right_n)):
-            slack = np.minimum(slack, limits.braking_n[index] + FEASIBILITY_MARGIN + wheel)
-            slack = np.minimum(slack, limits.traction_n[index] + FEASIBILITY_MARGIN - wheel)
+        for index, share in ((0, beta), (1, beta), (2, 1.0 - beta), (3, 1.0 - beta)):
+            axle_use = use[index // 2]
+            spare = braking[index] * np.sqrt(np.clip(1.0 - axle_use**2, 0.0, 1.0))
+            slack = np.minimum(slack, spare + FEASIBILITY_MARGIN - 0.5 * share * force)
         return np.maximum(np.minimum(margin, slack / car.weight_n), -1.0)
 
     # -- limits -------------------------------------------------------------------------
@@ -419,11 +423,11 @@ class _Limits:
                 at_speed = every[index[part]]
                 at, ay = terms.take(at_speed), sign[at_speed] * ay_abs[part]
                 if is_steady:
-                    caps = self.capacities(at.v, 0.0, ay)
+                    caps = self.capacities(at.v, 0.0, ay, braking=False)
                     out[part] = self.traction_margin(at, 0.0, ay, caps)
                 else:
                     d = decel[index[part]]
-                    caps = self.capacities(at.v, -d, ay)
+                    caps = self.capacities(at.v, -d, ay, traction=False)
                     out[part] = self.brake_margin(at, d, ay, caps)
             return out
 
@@ -479,12 +483,12 @@ class _Limits:
             accel = index < size  # traction elements first, then the braking ones
             at = flat_terms.take(index[accel])
             ax, ay_at = x[accel], flat_ay[index[accel]]
-            caps = self.capacities(at.v, ax, ay_at)
+            caps = self.capacities(at.v, ax, ay_at, braking=False)
             out[accel] = self.traction_margin(at, ax, ay_at, caps)
             brake = ~accel
             at = flat_terms.take(index[brake] - size)
             decel, ay_at = x[brake], flat_ay[index[brake] - size]
-            caps = self.capacities(at.v, -decel, ay_at)
+            caps = self.capacities(at.v, -decel, ay_at, traction=False)
             out[brake] = self.brake_margin(at, decel, ay_at, caps)
             return out
 
@@ -498,6 +502,56 @@ class _Limits:
         return tuple(
             {side: table[s] for s, side in enumerate(sides)} for table in (accel, traction, brake)
         )
+
+
+def rear_drive_split(car: QuasiStaticCar, drive_n, peak_left_n, peak_right_n):
+    """The rear wheels' drive forces and their yaw moment.
+
+    The differential shares the drive in proportion to the two tyres' traction peaks (so
+    that both reach their limit together), as far as it can: an open differential
+    equally, a limited-slip one by at most its bias ratio, a spool wholly. These are the
+    splits its capacity in the envelope assumes.
+
+    Parameters
+    ----------
+    car : QuasiStaticCar
+    drive_n : array_like
+        Total drive force of the rear axle, N (>= 0).
+    peak_left_n, peak_right_n : array_like
+        The rear tyres' traction peaks, N.
+
+    Returns
+    -------
+    left_n, right_n, yaw_moment_nm : ndarray
+        The two drive forces, N, and their yaw moment about the centre of mass,
+        ``t_r / 2 (F_right - F_left)``, N m (ISO 8855: positive turns the car left; in a
+        turn, the more loaded outer wheel pushing harder yaws the car into it).
+    """
+    drive = np.asarray(drive_n, float)
+    left_peak, right_peak = np.broadcast_arrays(np.asarray(peak_left_n, float), peak_right_n)
+    high, low = np.maximum(left_peak, right_peak), np.minimum(left_peak, right_peak)
+    ratio = high / np.maximum(low, 1e-9)  # >= 1: the same numbers for a mirrored state
+    if car.differential == "open":
+        ratio = np.ones_like(ratio)
+    elif car.differential != "spool":
+        ratio = np.minimum(ratio, car.differential_bias_ratio)
+    smaller = drive / (1.0 + ratio)
+    larger = drive - smaller
+    right_larger = right_peak > left_peak
+    left, right = np.where(right_larger, smaller, larger), np.where(right_larger, larger, smaller)
+    return left, right, 0.5 * car.suspension.rear.track_m * (right - left)
+
+
+def axle_lateral_forces(car: QuasiStaticCar, ay, yaw_moment_nm=0.0):
+    """Front and rear axle lateral forces in steady state, N (ISO 8855, + left).
+
+    Together they give ``m ay``; about the centre of mass they balance the yaw moment of
+    the longitudinal forces: ``F_front = (m ay b - M) / L``, ``F_rear = (m ay a + M) / L``
+    (``a``, ``b``: centre of mass to the front and rear axle, ``L`` the wheelbase).
+    """
+    total = car.mass_kg * np.asarray(ay, float)
+    front = total * car.front_weight_fraction - np.asarray(yaw_moment_nm) / car.wheelbase_m
+    return front, total - front
 
 
 def _largest_feasible(low, high, margin, at_low=None, at_high=None):

@@ -25,10 +25,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsae_mbs.errors import InputError, SimulationError
-from fsae_mbs.lapsim.axles import RearTyres, axle_lateral_forces, rear_axle
 from fsae_mbs.lapsim.car import QuasiStaticCar
 from fsae_mbs.lapsim.channels import gg_boundaries, lap_channels
-from fsae_mbs.lapsim.envelope import GGVEnvelope, build_envelope
+from fsae_mbs.lapsim.envelope import (
+    GGVEnvelope,
+    axle_lateral_forces,
+    build_envelope,
+    rear_drive_split,
+)
 from fsae_mbs.lapsim.plots import write_lap_plots
 from fsae_mbs.result import Outcome, Status
 from fsae_mbs.track import Track
@@ -612,30 +616,26 @@ def _channels(envelope, track, speed, ax, ay, v_limit) -> dict:
 
 def _tyre_forces(envelope, car, speed, ax, ay, state):
     """Each tyre's longitudinal and lateral force (tyre axes, no steer), shape (4, n): the
-    envelope's split (the brakes by their balance, the rear wheels through the
-    differential by :func:`~fsae_mbs.lapsim.axles.rear_axle`, the lateral force of each
-    axle by :func:`axle_lateral_forces` and shared by its tyres' peaks)."""
+    envelope's split (the drive by :func:`rear_drive_split`, the braking equally on each
+    axle, the lateral force of each axle by :func:`axle_lateral_forces` and shared by its
+    tyres' peaks)."""
     fz, gamma = state["fz_n"], state["inclination_rad"]
     limits = [envelope.tyre_limits[corner] for corner in CORNERS]
     lateral = np.array(
         [lim.lateral_peak_n(fz[i], gamma[i], ay >= 0.0) for i, lim in enumerate(limits)]
     )
     longitudinal = car.mass_kg * ax + car.resistance_n(speed)
-    braking = -np.minimum(longitudinal, 0.0)
+    drive = np.maximum(longitudinal, 0.0)
+    braking = np.minimum(longitudinal, 0.0)
+    peaks = [limits[i].traction_peak_n(fz[i], gamma[i]) for i in (2, 3)]
+    left, right, moment = rear_drive_split(car, drive, *peaks)
     beta = car.brake_balance_front
-    rears = [(limits[i], fz[i], gamma[i]) for i in (2, 3)]
-    tyres = RearTyres(
-        tuple(lim.traction_peak_n(f, g) for lim, f, g in rears),
-        tuple(lim.braking_peak_n(f, g) for lim, f, g in rears),
-        tuple(lim.slip_stiffness_n(f, g) for lim, f, g in rears),
-    )
-    torque = car.drive.wheel_radius_m * np.maximum(longitudinal, 0.0)
-    rear = rear_axle(car, speed, ay, torque, (1.0 - beta) * braking, lateral, tyres)
     fx = np.zeros_like(lateral)
-    fx[0] = fx[1] = -0.5 * beta * braking
-    fx[2], fx[3] = rear.left_n, rear.right_n
+    fx[0] = fx[1] = 0.5 * beta * braking
+    fx[2] = left + 0.5 * (1.0 - beta) * braking
+    fx[3] = right + 0.5 * (1.0 - beta) * braking
     fy = np.empty_like(lateral)
-    for axle, need in enumerate(axle_lateral_forces(car, ay, rear.yaw_moment_nm)):
+    for axle, need in enumerate(axle_lateral_forces(car, ay, moment)):
         pair = lateral[2 * axle : 2 * axle + 2]
         fy[2 * axle : 2 * axle + 2] = need * pair / np.maximum(pair.sum(axis=0), 1e-9)
     return fx, fy

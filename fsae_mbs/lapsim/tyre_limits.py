@@ -10,9 +10,7 @@ negative peaks (refined by a parabola through the three samples around the discr
 peak, and one more tyre evaluation there) are interpolated as friction coefficients
 ``peak / Fz``, bilinearly in load and inclination (the Magic Formula's peak friction is
 linear in the load change, so this is close to exact), then multiplied by the load. The
-longitudinal slip stiffness at zero slip (what a locked rear axle's split needs) is kept
-the same way, as its ratio to the load. The slip that gives a force can be found by
-interpolation too.
+a given force can be found by interpolation too.
 """
 
 from __future__ import annotations
@@ -38,8 +36,6 @@ N_SLIP_ANGLES = 81
 SLIP_RATIO_LIMIT = 0.40  #: slip ratios sampled in +- this range
 N_SLIP_RATIOS = 81
 N_USE = 41  #: nodes of the inverse tables, force / peak from -1 to 1
-SLIP_STEP = 1e-4  #: half-step of the slip stiffness's central difference, -
-PEAK_TABLES = ("fy_peak_positive", "fy_peak_negative", "fx_peak_traction", "fx_peak_braking")
 CACHE_SIZE = 16  #: tables kept in memory by :func:`cached_tyre_limits` (about 1 MB each)
 # tables kept on disk: fsae_mbs._cache.cache_folder("tyre_limits") ($FSAE_MBS_CACHE, "off":
 # none kept; default ~/.cache/fsae_mbs/tyre_limits)
@@ -65,9 +61,6 @@ class TyreLimits:
         Largest ``Fy`` and largest ``-Fy`` over slip angle, N (both >= 0).
     fx_peak_traction, fx_peak_braking : ndarray, shape (nf, ng)
         Largest ``Fx`` and largest ``-Fx`` over slip ratio, N (both >= 0).
-    fx_slip_stiffness : ndarray, shape (nf, ng)
-        Longitudinal slip stiffness ``dFx / dkappa`` at kappa = 0 (alpha = 0), N per unit
-        slip ratio: the central difference of the tyre's curve over +- :data:`SLIP_STEP`.
     """
 
     loads_n: np.ndarray
@@ -80,13 +73,12 @@ class TyreLimits:
     fy_peak_negative: np.ndarray
     fx_peak_traction: np.ndarray
     fx_peak_braking: np.ndarray
-    fx_slip_stiffness: np.ndarray
     slip_angle_by_use: np.ndarray = field(repr=False, default=None)
     slip_ratio_by_use: np.ndarray = field(repr=False, default=None)
 
     def __post_init__(self):
         friction = {}
-        for name in (*PEAK_TABLES, "fx_slip_stiffness"):
+        for name in ("fy_peak_positive", "fy_peak_negative", "fx_peak_traction", "fx_peak_braking"):
             table = getattr(self, name)
             mu = table / _evaluation_loads(self.loads_n)[:, None]
             friction[name] = mu
@@ -150,8 +142,6 @@ class TyreLimits:
             _refined_peak(fy, alphas, lateral, -1.0),
             _refined_peak(fx, kappas, longitudinal, 1.0),
             _refined_peak(fx, kappas, longitudinal, -1.0),
-            np.diff(longitudinal(np.array([-SLIP_STEP, SLIP_STEP])), axis=-1)[..., 0]
-            / (2.0 * SLIP_STEP),
         )
 
     # -- peaks ----------------------------------------------------------------------
@@ -180,10 +170,6 @@ class TyreLimits:
         """Largest braking force (-Fx, returned >= 0), N."""
         return self._peak("fx_peak_braking", self._weights(fz, gamma))
 
-    def slip_stiffness_n(self, fz, gamma) -> np.ndarray:
-        """Longitudinal slip stiffness ``dFx / dkappa`` at kappa = 0, N."""
-        return self._peak("fx_slip_stiffness", self._weights(fz, gamma))
-
     # -- slips ----------------------------------------------------------------------
     def slip_angle_for(self, fz, gamma, fy) -> np.ndarray:
         """Slip angle that gives lateral force ``fy`` on the pure-slip curve, rad.
@@ -210,8 +196,7 @@ class TyreLimits:
         return i, fi, j, fj, load
 
     def _peak(self, name: str, weights) -> np.ndarray:
-        """A peak force (or the slip stiffness): its interpolated ratio to the load times
-        the load, N."""
+        """A peak force: interpolated friction coefficient times the load, N."""
         return _bilinear(self._friction[name], weights) * weights[4]
 
 
@@ -219,10 +204,10 @@ class CornerPeaks:
     """The peak tables of several tyres (one per corner) stacked for one look-up.
 
     Gives the same numbers as each tyre's :meth:`TyreLimits.lateral_peak_n`,
-    :meth:`~TyreLimits.traction_peak_n`, :meth:`~TyreLimits.braking_peak_n` and
-    :meth:`~TyreLimits.slip_stiffness_n` (the same bilinear interpolation of their ratio to
-    the load, times the load), with the load and inclination weights found once for all
-    corners and all the tables, and flat indices into the stacked tables.
+    :meth:`~TyreLimits.traction_peak_n` and :meth:`~TyreLimits.braking_peak_n` (the same
+    bilinear interpolation of friction times load), with the load and inclination weights
+    found once for all corners and all three peaks, and flat indices into the stacked
+    tables.
 
     Parameters
     ----------
@@ -246,7 +231,6 @@ class CornerPeaks:
         ).ravel()
         self._traction = np.stack([m["fx_peak_traction"] for m in mu]).ravel()
         self._braking = np.stack([m["fx_peak_braking"] for m in mu]).ravel()
-        self._slip_stiffness = np.stack([m["fx_slip_stiffness"] for m in mu]).ravel()
         self._corners = np.arange(len(limits))
         #: The largest friction coefficient of any peak of any tyre (a bound of the grip).
         self.mu_max = float(max(t.max() for t in (self._lateral, self._traction, self._braking)))
@@ -272,10 +256,6 @@ class CornerPeaks:
     def braking_n(self, weights) -> np.ndarray:
         """Largest braking force of each corner (>= 0), N."""
         return self._look_up(self._braking, weights[4], weights)
-
-    def slip_stiffness_n(self, weights) -> np.ndarray:
-        """Longitudinal slip stiffness of each corner at kappa = 0, N."""
-        return self._look_up(self._slip_stiffness, weights[4], weights)
 
     def _look_up(self, flat_table, block, weights) -> np.ndarray:
         cell, fi, fj, load, _ = weights

@@ -44,38 +44,34 @@ def peak_fy(tyre, fz, gamma, pressure, positive=True):
 
 def test_cornering_limit_saturates_an_axle(envelope, tyre):
     """At the steady limit (ax = 0) one axle's lateral force equals what its two tyres can give:
-    their lateral peaks; the rear tyres also drive the car against drag and rolling
-    resistance through the differential (``fsae_mbs.lapsim.axles``, tested in
-    test_axles.py), whose split's yaw moment ``t_r / 2 (F_right - F_left)`` moves lateral
-    force between the axles, ``F_front = (m ay b - M) / L``. Peaks and slip stiffnesses from
-    direct evaluations at the model's loads and inclinations; to 0.5 % (the table is least
-    exact for the light inner tyre, where the tyre's friction kinks at FZMIN)."""
-    from fsae_mbs.lapsim.axles import RearTyres, rear_axle
-
+    their lateral peaks, at the rear reduced on the friction ellipse by the drive force
+    that holds the speed (drag and rolling resistance). The limited-slip differential
+    splits that drive in proportion to the rear tyres' traction peaks, by at most its bias
+    ratio, and the split's yaw moment ``t_r / 2 (F_right - F_left)`` moves lateral force
+    from the front to the rear: ``F_front = (m ay b - M) / L``. Peaks from direct sweeps at
+    the model's loads and inclinations; to 0.5 % (the table is least exact for the light
+    inner tyre, where the tyre's friction kinks at FZMIN)."""
     car = envelope.car
-    pressure = car.tyre_pressure_pa["front"]
+    bias = car.differential_bias_ratio
     for v in (5.0, 20.0):
         ay = float(envelope.ay_max(v, steady=True))
         state = car.corner_states(v, 0.0, ay)
         fz, gamma = state["fz_n"], state["inclination_rad"]
-        lateral = np.array([peak_fy(tyre, fz[i], gamma[i], pressure) for i in range(4)])
-
-        curves = [
-            tyre.evaluate(fz=fz[i], kappa=KAPPA, gamma=gamma[i], pressure=pressure).fx
+        pressure = car.tyre_pressure_pa["front"]
+        lateral = [peak_fy(tyre, fz[i], gamma[i], pressure) for i in range(4)]
+        fx_peak = {
+            i: tyre.evaluate(fz=fz[i], kappa=KAPPA, gamma=gamma[i], pressure=pressure).fx.max()
             for i in (2, 3)
-        ]
-        slopes = [
-            tyre.evaluate(fz=fz[i], kappa=np.array([-1e-4, 1e-4]), gamma=gamma[i],
-                          pressure=pressure).fx
-            for i in (2, 3)
-        ]  # fmt: skip
-        tyres = RearTyres(
-            tuple(curve.max() for curve in curves),
-            tuple(-curve.min() for curve in curves),
-            tuple(float(slope[1] - slope[0]) / 2e-4 for slope in slopes),
-        )
-        torque = car.drive.wheel_radius_m * float(car.resistance_n(v))
-        use = rear_axle(car, v, ay, torque, 0.0, lateral, tyres).use
+        }
+        drive = float(car.resistance_n(v))
+        ratio = min(max(fx_peak[3] / fx_peak[2], 1.0 / bias), bias)  # right / left
+        left, right = drive / (1.0 + ratio), drive * ratio / (1.0 + ratio)
+        moment = 0.5 * car.suspension.rear.track_m * (right - left)
+        for i, force in ((2, left), (3, right)):
+            lateral[i] *= np.sqrt(1.0 - (force / fx_peak[i]) ** 2)
+        need_front = car.mass_kg * ay * car.front_weight_fraction - moment / car.wheelbase_m
+        need_rear = car.mass_kg * ay - need_front
+        use = [need_front / (lateral[0] + lateral[1]), need_rear / (lateral[2] + lateral[3])]
         assert max(use) == pytest.approx(1.0, abs=5e-3)
 
 
@@ -164,25 +160,26 @@ def test_boundary_search_brackets_the_boundary():
     assert np.all(found <= boundary) and np.all(found >= boundary - TOLERANCE)
 
 
-def test_skidpad_inner_rear_wheel_takes_the_locking_torque(envelope):
-    """Steady on the skidpad's circle (R = 9.125 m) the rear wheels drive against the
-    resistance through the clutch pack, which slips towards the slower inner wheel: it gets
-    ``T_in / 2 + C``, ``C = P + (T_in / 2) (B - 1) / (B + 1)`` (P = 20 N m, B = 2.5), the
-    outer one ``T_in / 2 - C``. The full model's pack does the same there (81.6 of its
-    86 N m to the inner wheel at 41.5 km/h, docs/calibration.md, What still differs)."""
-    from fsae_mbs.lapsim.channels import lap_channels
-    from fsae_mbs.lapsim.lap import simulate_lap
-    from fsae_mbs.track import Track
+def test_rear_drive_split_follows_the_differential(envelope):
+    """The drive shares in proportion to the rear tyres' traction peaks within what the
+    differential can do (an open one: equally; a limited-slip one: at most its bias ratio,
+    the definition of that ratio; a spool: wholly), and the split's yaw moment is
+    ``t_r / 2 (F_right - F_left)``."""
+    import dataclasses
 
-    result = simulate_lap(envelope, Track.circle(9.125))
-    channels = lap_channels(result)
-    assert np.all(result.ay_m_per_s2 > 0.0)  # a left turn: the left wheel is the inner one
-    radius = envelope.car.drive.wheel_radius_m
-    inner, outer = radius * channels["fx_rl_n"], radius * channels["fx_rr_n"]
-    torque = inner + outer
-    locking = 20.0 + 0.5 * torque * 1.5 / 3.5
-    np.testing.assert_allclose(inner, 0.5 * torque + locking, rtol=1e-9)
-    np.testing.assert_allclose(outer, 0.5 * torque - locking, rtol=1e-9, atol=1e-9)
+    from fsae_mbs.lapsim.envelope import rear_drive_split
+
+    car = envelope.car
+    half_track = 0.5 * car.suspension.rear.track_m
+    bias = car.differential_bias_ratio
+    cases = {"open": 1.0, "limited_slip": bias, "spool": 3.0}  # right / left, peaks 1500 / 500 N
+    for law, ratio in cases.items():
+        left, right, moment = rear_drive_split(
+            dataclasses.replace(car, differential=law), 1000.0, 500.0, 1500.0
+        )
+        assert left + right == pytest.approx(1000.0, rel=1e-12)
+        assert right / left == pytest.approx(ratio, rel=1e-12)
+        assert moment == pytest.approx(half_track * (right - left), rel=1e-12)
 
 
 def test_lap_channels_hold_the_yaw_balance(vehicle):

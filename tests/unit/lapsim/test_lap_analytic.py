@@ -17,7 +17,7 @@ from fsae_mbs.lapsim.car import Drive
 from fsae_mbs.lapsim.suspension import AxleSummary
 from fsae_mbs.track import Track
 from fsae_mbs.units import RPM, G
-from fsae_mbs.vehicle import CORNERS, Aero, Brakes, Differential, Powertrain
+from fsae_mbs.vehicle import CORNERS, Aero, Brakes, Powertrain
 
 MASS = 275.0
 HALF_BASE = 0.775  # cg to each axle, m (50/50)
@@ -93,8 +93,7 @@ def make_car(
         brake_balance_front=brake_balance,
         tyres={corner: tyre for corner in CORNERS},
         tyre_pressure_pa={"front": None, "rear": None},
-        # equal drive forces, no yaw moment (a locked axle would yaw the car in a turn)
-        differential=Differential("open"),
+        differential="spool",
     )
 
 
