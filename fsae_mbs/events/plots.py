@@ -19,12 +19,17 @@ WIDTH_IN = 7.0
 MARGINS_IN = {"left": 0.85, "right": 0.2, "top": 0.4, "bottom": 0.55, "between": 0.55}
 
 
-def new_figure(rows: int = 1, height: float = 3.2):
-    """A figure of ``rows`` panels stacked, ``height`` inches each: (figure, axes)."""
+#: Height of one more line of the top panel's title, inches.
+TITLE_LINE_IN = 0.22
+
+
+def new_figure(rows: int = 1, height: float = 3.2, title_lines: int = 1):
+    """A figure of ``rows`` panels stacked, ``height`` inches each, with room above for a
+    title of ``title_lines`` lines: (figure, axes)."""
     plt = pyplot()
-    total = height * rows
+    m = {**MARGINS_IN, "top": MARGINS_IN["top"] + (title_lines - 1) * TITLE_LINE_IN}
+    total = height * rows + m["top"] - MARGINS_IN["top"]
     figure, axes = plt.subplots(rows, 1, figsize=(WIDTH_IN, total), squeeze=False)
-    m = MARGINS_IN
     bottom, top = m["bottom"] / total, 1.0 - m["top"] / total
     panel = (total - m["top"] - m["bottom"] - (rows - 1) * m["between"]) / rows
     figure.subplots_adjust(

@@ -417,7 +417,8 @@ def write_plots(outcome: Outcome, folder: Path, procedure: Skidpad) -> list[Path
     figure = skidpad_plot(
         trace["distance_m"], series, Path(folder) / "skidpad.png",
         path_xy=(path.x_m, path.y_m), car_xy=(trace["x_m"], trace["y_m"]),
-        title=(f"Skidpad: the run at {search['highest_stable_kph']:.2f} km/h entry "
+        title=(f"Skidpad, {outcome.summary['vehicle']} / {outcome.summary['setup']}:\nthe run "
+               f"at {search['highest_stable_kph']:.2f} km/h entry "
                f"(limit {search['limit_speed_kph']:.2f} km/h)"),
     )  # fmt: skip
     return [figure]
@@ -429,7 +430,9 @@ def skidpad_plot(distance_m, series: Mapping[str, np.ndarray | Mapping[str, np.n
     distance (one panel each); with the driving line and the car's track when given."""
     panels = list(series.items())
     extra = 1 if path_xy is not None else 0
-    figure, axes = plots.new_figure(len(panels) + extra, height=2.2)
+    figure, axes = plots.new_figure(
+        len(panels) + extra, height=2.2, title_lines=title.count("\n") + 1
+    )
     for axis, (label, values) in zip(axes, panels, strict=False):
         if isinstance(values, Mapping):
             for code, value in values.items():

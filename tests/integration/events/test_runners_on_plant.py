@@ -20,6 +20,7 @@ from support import REFERENCE_CAR
 
 from fsae_mbs import load_vehicle
 from fsae_mbs.events import Skidpad, StepSteerSeries
+from fsae_mbs.events import skidpad as skidpad_module
 from fsae_mbs.events.registry import run_all, run_event
 from fsae_mbs.result import Status
 from fsae_mbs.units import KPH, G
@@ -96,9 +97,15 @@ def test_acceleration_time_is_taken_between_the_photocells(vehicle):
 
 
 @pytest.mark.slow  # the skidpad speed search on the plant
-def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle, tmp_path):
+def test_skidpad_lateral_acceleration_is_v2_over_r(vehicle, tmp_path, monkeypatch):
+    """The plant's steady circle, and the figure's title names the car and its set-up."""
+    titles = []
+    draw = skidpad_module.skidpad_plot
+    monkeypatch.setattr(skidpad_module, "skidpad_plot",
+                        lambda *a, **k: titles.append(k["title"]) or draw(*a, **k))  # fmt: skip
     report = run_event("skidpad", vehicle, quick=True, backend=PlantBackend())
     report.save(tmp_path / "skidpad")
+    assert titles and titles[0].startswith(f"Skidpad, {vehicle.name} / {vehicle.setup.name}:\n")
     summary = report.summary
     assert summary["passed"], summary["reason"]
     radius = Skidpad().radius_m
