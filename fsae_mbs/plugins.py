@@ -65,7 +65,14 @@ class Registry:
         """
         found = _entry_points(self.group)
         if name in found:
-            return found[name]
+            first, *others = found[name]
+            if others:
+                where = " and ".join(f"{_package(p)} ({p.value})" for p in (first, *others))
+                raise InputError(
+                    f"{self.kind} {name!r} is registered twice, by {where}: uninstall one "
+                    "of the packages or rename its entry point", key=key or name
+                )  # fmt: skip
+            return first
         known = ", ".join(found) or "none"
         near = difflib.get_close_matches(name, list(found), n=1)
         hint = f"; did you mean {near[0]!r}?" if near else ""
@@ -79,9 +86,20 @@ class Registry:
 
 
 @cache
-def _entry_points(group: str) -> dict[str, EntryPoint]:
-    """Name -> entry point of a group (read once per process: metadata scans are slow)."""
-    return {point.name: point for point in entry_points(group=group)}
+def _entry_points(group: str) -> dict[str, list[EntryPoint]]:
+    """Name -> the distinct entry points of that name in a group (read once per process:
+    metadata scans are slow). One package seen twice on the path counts once."""
+    found: dict[str, list[EntryPoint]] = {}
+    for point in entry_points(group=group):
+        same = found.setdefault(point.name, [])
+        if all(point.value != other.value for other in same):
+            same.append(point)
+    return found
+
+
+def _package(point: EntryPoint) -> str:
+    """The name of the installed package that declares ``point``."""
+    return point.dist.name if point.dist is not None else "an unnamed package"
 
 
 def refresh() -> None:
