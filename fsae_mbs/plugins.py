@@ -51,6 +51,12 @@ class Registry:
         """Every registered name, in the order the installed packages declare them."""
         return tuple(_entry_points(self.group))
 
+    def declared(self) -> dict[str, str]:
+        """Name -> the value its first declaration names (``module`` or ``module:object``),
+        without refusing a name declared twice: :meth:`entry_point` does that on use, so
+        one bad plug-in does not stop every other name from loading."""
+        return {name: points[0].value for name, points in _entry_points(self.group).items()}
+
     def __contains__(self, name: str) -> bool:
         return name in _entry_points(self.group)
 

@@ -67,6 +67,8 @@ class EventEntry:
 @cache
 def _definition(entry: EventEntry):
     """The checked ``EVENT`` of an entry's module (its name is the entry point's)."""
+    if entry.name in REGISTERED:
+        REGISTERED.entry_point(entry.name)  # refuses a name two packages declare
     attribute = entry.module.partition(":")[2] or "EVENT"
     declared = getattr(entry.load(), attribute, None)
     if not isinstance(declared, EventDefinition):
@@ -83,9 +85,7 @@ def _definition(entry: EventEntry):
 
 
 #: Every registered event, by name (package metadata: no event module loads).
-EVENTS = tuple(
-    EventEntry(name, REGISTERED.entry_point(name).value) for name in sorted(REGISTERED.names())
-)
+EVENTS = tuple(EventEntry(name, value) for name, value in sorted(REGISTERED.declared().items()))
 #: Every event's name, sorted (the CLI's choices).
 NAMES = tuple(entry.name for entry in EVENTS)
 

@@ -65,3 +65,11 @@ def test_one_package_seen_twice_on_the_path_counts_once(tmp_path, monkeypatch):
         assert plugins.Registry(GROUP, "event").entry_point("hairpin").value == "team_a.hairpin"
     finally:
         plugins.refresh()
+
+
+def test_the_names_are_listed_without_refusing_the_doubly_declared_one(registry):
+    """Listing reads metadata only: a name declared twice is refused when it is used, so
+    the other names (and every command that lists them) still work."""
+    declared = registry.declared()
+    assert set(declared) == {"hairpin", "slalom"} and declared["slalom"] == "team_a.slalom"
+    assert declared["hairpin"] in ("team_a.hairpin", "team_b.hairpin")
