@@ -27,6 +27,7 @@ from types import ModuleType
 from fsae_mbs.errors import InputError
 from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.progress import EventDone
+from fsae_mbs.events.runner import quiet
 from fsae_mbs.plugins import EVENTS as REGISTERED
 
 
@@ -155,7 +156,7 @@ def run_all(
     dict of str to Outcome
         By event name, in run order.
     """
-    progress = progress or _quiet
+    progress = progress or quiet
     outcomes: dict = {}
     events = in_run_order("fsae")
     for number, event in enumerate(events, 1):
@@ -173,7 +174,3 @@ def run_all(
         if on_outcome is not None:
             on_outcome(event.name, outcome)
     return outcomes
-
-
-def _quiet(message: str) -> None:
-    pass
