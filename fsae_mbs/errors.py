@@ -2,8 +2,17 @@
 
 from __future__ import annotations
 
+import difflib
 import importlib.util
+from collections.abc import Iterable
 from pathlib import Path
+
+
+def did_you_mean(word: str, choices: Iterable[str], n: int = 1) -> str:
+    """``"; did you mean 'x'?"`` for the choice nearest ``word`` (difflib; up to ``n``,
+    nearest first: ``'x' or 'y'``), else ""."""
+    nearest = difflib.get_close_matches(word, list(choices), n=n, cutoff=0.6)
+    return f"; did you mean {' or '.join(map(repr, nearest))}?" if nearest else ""
 
 
 class FsaeMbsError(Exception):

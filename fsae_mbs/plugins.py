@@ -19,12 +19,11 @@ name is loaded: listing the names reads package metadata only.
 
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass
 from functools import cache
 from importlib.metadata import EntryPoint, entry_points
 
-from fsae_mbs.errors import InputError
+from fsae_mbs.errors import InputError, did_you_mean
 
 #: Entry-point group of each kind of plug-in.
 EVENTS_GROUP = "fsae_mbs.events"
@@ -80,8 +79,7 @@ class Registry:
                 )  # fmt: skip
             return first
         known = ", ".join(found) or "none"
-        near = difflib.get_close_matches(name, list(found), n=1)
-        hint = f"; did you mean {near[0]!r}?" if near else ""
+        hint = did_you_mean(name, found)
         raise InputError(
             f"unknown {self.kind} {name!r} (registered: {known}){hint}", key=key or name
         )

@@ -13,8 +13,7 @@ from collections.abc import Callable, Iterable
 from functools import partial
 
 from fsae_mbs.drivers.interface import VehicleState
-from fsae_mbs.errors import InputError
-from fsae_mbs.io.schema import did_you_mean
+from fsae_mbs.errors import InputError, did_you_mean
 from fsae_mbs.units import KPH, G
 
 #: Quantities derived from the vehicle state (beside every channel of ``state.channels``).

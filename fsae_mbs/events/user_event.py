@@ -29,14 +29,13 @@ import numpy as np
 
 from fsae_mbs.drivers import Event, MiniEventDriver, load_event
 from fsae_mbs.drivers.event_file import run_options
-from fsae_mbs.errors import InputError
+from fsae_mbs.errors import InputError, did_you_mean
 from fsae_mbs.events import bend, registry
 from fsae_mbs.events import channels as ch
 from fsae_mbs.events.backend import FullModelBackend
 from fsae_mbs.events.definition import EventDefinition
 from fsae_mbs.events.formatting import number
 from fsae_mbs.events.runner import EventRun, Progress, quiet
-from fsae_mbs.io.schema import did_you_mean
 from fsae_mbs.result import Outcome
 from fsae_mbs.units import KPH, G
 

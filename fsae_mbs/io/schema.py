@@ -35,14 +35,13 @@ giving the root table a ``reference`` function: it receives the text and returns
 
 from __future__ import annotations
 
-import difflib
 import math
 import tomllib
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any, NoReturn
 
-from fsae_mbs.errors import InputError
+from fsae_mbs.errors import InputError, did_you_mean
 
 #: Marks "no default given" (None is a valid default for some readers).
 REQUIRED: Any = object()
@@ -61,13 +60,6 @@ def read_toml(path: str | Path) -> dict:
 
 def _is_number(value) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
-
-
-def did_you_mean(word: str, choices: Iterable[str], n: int = 1) -> str:
-    """``"; did you mean 'x'?"`` for the choice nearest ``word`` (difflib; up to ``n``,
-    nearest first: ``'x' or 'y'``), else ""."""
-    nearest = difflib.get_close_matches(word, list(choices), n=n, cutoff=0.6)
-    return f"; did you mean {' or '.join(map(repr, nearest))}?" if nearest else ""
 
 
 class Table:
@@ -289,4 +281,4 @@ class Table:
             self.fail(key, str(error))
 
 
-__all__ = ["REQUIRED", "Table", "did_you_mean", "read_toml"]
+__all__ = ["REQUIRED", "Table", "read_toml"]

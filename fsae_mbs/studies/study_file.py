@@ -11,7 +11,6 @@ file are relative to the file. See ``docs/studies.md`` for the format.
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 import re
 from dataclasses import dataclass
@@ -19,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.errors import InputError
+from fsae_mbs.errors import InputError, did_you_mean
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.studies.analyses import AnalysisSpec, analysis_from_table
 from fsae_mbs.studies.metric_names import check_study_metrics
@@ -409,9 +408,8 @@ def _factor(table: Table, base) -> Factor:
     known += [f"{axle}.damper_clicks.{f}" for axle in ("front", "rear") for f in CLICK_FIELDS]
     for key in keys:
         if key not in known:
-            nearest = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
-            hint = f"did you mean '{nearest[0]}'? " if nearest else ""
-            table.fail(which, f"unknown set-up parameter '{key}' ({hint}known: {', '.join(known)})")
+            hint = did_you_mean(key, known)
+            table.fail(which, f"unknown set-up parameter '{key}'{hint} (known: {', '.join(known)})")
     if table.has("levels") and table.has("range"):
         table.fail("range", "give 'levels' or 'range', not both")
     if table.has("range"):

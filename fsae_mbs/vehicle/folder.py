@@ -10,14 +10,13 @@ vehicle is ever returned.
 
 from __future__ import annotations
 
-import difflib
 import math
 import warnings
 from pathlib import Path
 
 import numpy as np
 
-from fsae_mbs.errors import InputError
+from fsae_mbs.errors import InputError, did_you_mean
 from fsae_mbs.io.schema import Table, read_toml
 from fsae_mbs.io.tables import parse_float, read_csv_rows, read_numeric_columns
 from fsae_mbs.units import MM
@@ -197,8 +196,7 @@ def _check_known_name(name: str, path: Path, where: str) -> None:
     known = (*REQUIRED_HARDPOINTS, *OPTIONAL_HARDPOINTS)
     if name in known:
         return
-    nearest = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
-    hint = f"did you mean '{nearest[0]}'?" if nearest else f"known names: {', '.join(known)}"
+    hint = did_you_mean(name, known).removeprefix("; ") or f"known names: {', '.join(known)}"
     raise InputError(f"unknown hardpoint '{name}': {hint}", file=path, key=where)
 
 
